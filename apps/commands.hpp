@@ -1,0 +1,11 @@
+#pragma once
+#include <CLI/CLI.hpp>
+
+namespace edgetrack::apps {
+
+// Each subcommand lives in its own cmd_*.cpp and registers itself here.
+void register_control_sim(CLI::App& app);
+
+inline void register_commands(CLI::App& app) { register_control_sim(app); }
+
+}  // namespace edgetrack::apps

@@ -1,0 +1,8 @@
+include(GoogleTest)
+function(edgetrack_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE EDGETRACK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  edgetrack_set_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
