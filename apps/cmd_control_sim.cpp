@@ -103,7 +103,9 @@ void run(const ControlSimOptions& o) {
 
   data::PathOptions path_options;
   const data::PathKind path_kind = data::path_kind_from_string(o.path);
-  if (path_kind == data::PathKind::Corner) path_options.radius = 3.0;
+  if (path_kind == data::PathKind::Corner || path_kind == data::PathKind::CornerConvex) {
+    path_options.radius = 5.0;
+  }
   if (o.radius) path_options.radius = *o.radius;
   if (!(path_options.radius > 0.0)) throw ConfigError("--radius must be > 0");
   // Circles turn towards the structure's side so the robot is on the outside.
@@ -158,15 +160,16 @@ void register_control_sim(CLI::App& app) {
   cmd->add_option("--robot", o->robot, "Robot kind: skid | car | 4ws (preset in config/robots/)")
       ->check(CLI::IsMember({"skid", "car", "4ws"}))
       ->capture_default_str();
-  cmd->add_option("--path", o->path, "Path: straight | circle | scurve | corner")
-      ->check(CLI::IsMember({"straight", "circle", "scurve", "corner"}))
+  cmd->add_option("--path", o->path, "Path: straight | circle | scurve | corner (turns across the robot's way,\n"
+                 "the structure closes in ahead) | corner-convex (turns round the structure)")
+      ->check(CLI::IsMember({"straight", "circle", "scurve", "corner", "corner-convex"}))
       ->capture_default_str();
   cmd->add_option("--config", o->config, "Robot YAML file (missing fields: the preset's values)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--y0", o->y0, "Initial lateral offset y, m (default: y_d + 0.5 m away from the structure)");
   cmd->add_option("--y-d", o->y_d, "Desired offset y_d, m; > 0: structure on the right (default: preset)");
   cmd->add_option("--speed", o->speed, "Desired speed, m/s (default: preset)");
-  cmd->add_option("--radius", o->radius, "Circle / S-curve radius, corner radius, m (default 20, corner 3)");
+  cmd->add_option("--radius", o->radius, "Circle / S-curve radius, corner radius, m (default 20, corners 5)");
   cmd->add_option("--theta0-deg", o->theta0_deg, "Initial heading error, deg")->capture_default_str();
   cmd->add_option("--rate", o->rate, "Control rate, Hz")->capture_default_str();
   cmd->add_option("--slip-front-deg", o->slip_front_deg, "Constant front sideslip, deg")->capture_default_str();

@@ -3,7 +3,8 @@
 edgetrack_add_library(control
   src/config.cpp
   src/laws.cpp
-  src/controller.cpp)
+  src/controller.cpp
+  src/analysis.cpp)
 target_include_directories(edgetrack_control PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -162,7 +162,7 @@ StepResult Controller::step_steered(const FrenetState& state, const Command& mea
   double delta_f =
       (1.0 - w) * front_steering(diag.theta2, diag.theta_d, state.curvature, diag.alpha, delta_r,
                                  wheelbase, k) +
-      w * fallback_front_steering(diag.theta2, diag.theta_d, delta_r, wheelbase, k);
+      w * fallback_front_steering(diag.theta2, diag.theta_d, delta_r, wheelbase, k, side_);
 
   // omega_max: cap the yaw rate that Eq. (3) gives at the commanded speed.
   if (r.command.v > 1e-6) {

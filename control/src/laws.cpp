@@ -108,9 +108,20 @@ double front_steering(double theta2, double theta_d, double curvature, double al
   return std::atan(std::tan(delta_r) + wheelbase * bracket / (alpha * std::cos(delta_r)));
 }
 
+double fallback_turn(double theta, double theta_d, Side side, bool avoid_structure) {
+  const double turn = wrap_angle(theta_d - theta);
+  if (!avoid_structure) return turn;
+  const double facing = side == Side::Left ? kPi / 2 : -kPi / 2;
+  // Does the short arc from theta to theta + turn contain `facing`?
+  const double to_facing = wrap_angle(facing - theta);
+  const bool crosses = turn > 0.0 ? (to_facing > 0.0 && to_facing < turn)
+                                  : (to_facing < 0.0 && to_facing > turn);
+  return crosses ? turn - std::copysign(2.0 * kPi, turn) : turn;
+}
+
 double fallback_front_steering(double theta2, double theta_d, double delta_r, double wheelbase,
-                               double k_theta) {
-  const double yaw_per_metre = k_theta * wrap_angle(theta2 - theta_d);
+                               double k_theta, Side side) {
+  const double yaw_per_metre = -k_theta * fallback_turn(theta2, theta_d, side, true);
   return std::atan(std::tan(delta_r) + wheelbase * yaw_per_metre / std::cos(delta_r));
 }
 

@@ -16,7 +16,9 @@ PathKind path_kind_from_string(const std::string& name) {
   if (name == "circle") return PathKind::Circle;
   if (name == "scurve") return PathKind::SCurve;
   if (name == "corner") return PathKind::Corner;
-  throw std::invalid_argument("unknown path '" + name + "' (straight|circle|scurve|corner)");
+  if (name == "corner-convex") return PathKind::CornerConvex;
+  throw std::invalid_argument("unknown path '" + name +
+                              "' (straight|circle|scurve|corner|corner-convex)");
 }
 
 Path2 reference_path(PathKind kind, Side structure_side, const PathOptions& o) {
@@ -38,10 +40,14 @@ Path2 reference_path(PathKind kind, Side structure_side, const PathOptions& o) {
                                           {6.0, -c, 0.0},
                                           {16.0, 0.0, 0.0}});
     }
-    case PathKind::Corner: {
-      // Turns towards the structure: right for a structure on the right.
+    case PathKind::Corner:
+    case PathKind::CornerConvex: {
+      // Corner: Γ turns across the robot's way (left for a structure on the
+      // right), the case of the paper's Fig. 3 where the front can touch it.
+      // CornerConvex: Γ turns towards the structure's side (around a box).
       const double radius = o.radius;
-      const double sign = structure_side == Side::Right ? -1.0 : 1.0;
+      const bool left_turn = (structure_side == Side::Right) == (kind == PathKind::Corner);
+      const double sign = left_turn ? 1.0 : -1.0;
       const double c = sign / radius;
       const double clothoid = 0.5 * radius;  // each turns 0.25 rad
       const double arc = (kPi / 2 - 0.5) * radius;

@@ -70,10 +70,16 @@ double speed_factor(double theta, double theta_d, const SpeedProfile& profile);
 double front_steering(double theta2, double theta_d, double curvature, double alpha,
                       double delta_r, double wheelbase, double k_theta);
 
-// Front steering of the fallback: the yaw rate per metre k (θ2 - θd) turned
-// into a steering angle with the same rear angle.
+// Heading change the fallback asks for: theta_d - theta wrapped, except that a
+// robot which moves while it turns (car-like, 4WS) never turns through the
+// heading that points straight at the structure (+90° for a structure on the
+// left, -90° on the right); it takes the long way round instead.
+double fallback_turn(double theta, double theta_d, Side side, bool avoid_structure);
+
+// Front steering of the fallback: the yaw rate per metre -k * fallback_turn
+// turned into a steering angle with the same rear angle.
 double fallback_front_steering(double theta2, double theta_d, double delta_r, double wheelbase,
-                               double k_theta);
+                               double k_theta, Side side);
 
 // Eq. (24), and its smooth commutation: theta_r from theta_d.
 double rear_reference(double theta_d, const RearSwitch& rear_switch);

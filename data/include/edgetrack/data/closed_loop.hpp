@@ -11,18 +11,21 @@
 
 namespace edgetrack::data {
 
-enum class PathKind { Straight, Circle, SCurve, Corner };
+enum class PathKind { Straight, Circle, SCurve, Corner, CornerConvex };
 PathKind path_kind_from_string(const std::string& name);  // throws std::invalid_argument
 
 struct PathOptions {
-  double radius = 20.0;  // m: circle radius; S-curve lobes; corner: 3 m by default
+  double radius = 20.0;  // m: circle radius, S-curve lobes, corner arc
   double length = 60.0;  // m: total length (straight, circle)
   int turn = +1;         // circle: +1 turns left, -1 right
 };
 
 // straight: a line; circle: constant curvature; scurve: clothoid in, left arc,
-// clothoid reversal, right arc, clothoid out; corner: a 90° turn towards the
-// structure's side with clothoid entry and exit, between two straights.
+// clothoid reversal, right arc, clothoid out.
+// corner: a 90° turn across the robot's way (the structure closes in ahead of
+// the robot, as the inside corner of a room: the paper's Fig. 3);
+// corner-convex: a 90° turn towards the structure's side (around a box).
+// Both have clothoid entry and exit between two straights.
 Path2 reference_path(PathKind kind, control::Side structure_side, const PathOptions& options = {});
 
 struct ClosedLoopOptions {
