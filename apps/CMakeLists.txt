@@ -10,7 +10,8 @@ edgetrack_set_warnings(edgetrack_app_common)
 
 add_executable(edgetrack
   main.cpp
-  cmd_control_sim.cpp)
+  cmd_control_sim.cpp
+  cmd_robot_config.cpp)
 target_link_libraries(edgetrack PRIVATE edgetrack_app_common CLI11::CLI11 spdlog::spdlog)
 edgetrack_set_warnings(edgetrack)
 install(TARGETS edgetrack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -5,7 +5,11 @@ namespace edgetrack::apps {
 
 // Each subcommand lives in its own cmd_*.cpp and registers itself here.
 void register_control_sim(CLI::App& app);
+void register_robot_config(CLI::App& app);
 
-inline void register_commands(CLI::App& app) { register_control_sim(app); }
+inline void register_commands(CLI::App& app) {
+  register_control_sim(app);
+  register_robot_config(app);
+}
 
 }  // namespace edgetrack::apps

@@ -18,3 +18,21 @@ target_link_libraries(test_property PRIVATE edgetrack::control)
 
 edgetrack_add_test(test_closed_loop test_closed_loop.cpp)
 target_link_libraries(test_closed_loop PRIVATE edgetrack::data)
+
+edgetrack_add_test(test_robot_config test_robot_config.cpp)
+target_link_libraries(test_robot_config PRIVATE edgetrack_app_common)
+
+edgetrack_add_test(test_path test_path.cpp)
+target_link_libraries(test_path PRIVATE edgetrack::data)
+
+if(TARGET edgetrack)
+  edgetrack_add_test(test_cli test_cli.cpp)
+  target_compile_definitions(test_cli PRIVATE EDGETRACK_BIN="$<TARGET_FILE:edgetrack>")
+  add_dependencies(test_cli edgetrack)
+endif()
+
+# find_package(edgetrack) from the build tree, in a separate CMake project.
+add_test(NAME consumer_find_package
+  COMMAND ${CMAKE_COMMAND} -E env CMAKE_BUILD_PARALLEL_LEVEL=2
+          sh -c "${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/consumer -B ${CMAKE_BINARY_DIR}/consumer -Dedgetrack_DIR=${CMAKE_BINARY_DIR} -DCMAKE_BUILD_TYPE=Release >/dev/null && ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR}/consumer >/dev/null && ${CMAKE_BINARY_DIR}/consumer/consumer")
+set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 300)

@@ -131,16 +131,30 @@ Projection Path2::project(const Pose2& pose, std::optional<double> s_hint, doubl
   }
   Projection out;
   const std::size_t i = best_i;
-  const Eigen::Vector2d d = p_[i + 1] - p_[i];
-  out.foot = p_[i] + best_t * d;
   out.inside = !((i == 0 && best_t <= 0.0) || (i + 2 == s_.size() && best_t >= 1.0));
-  const double h = heading_[i] + best_t * (heading_[i + 1] - heading_[i]);
+  double s = s_[i] + best_t * (s_[i + 1] - s_[i]);
+  // The chord's normal differs from the curve's by up to step * c / 2, which
+  // at 1.5 m from Γ is a millimetre in s: refine (q - P(s)) . T(s) = 0 with
+  // Newton steps on the interpolated heading and curvature.
+  if (out.inside) {
+    for (int it = 0; it < 3; ++it) {
+      const double h = heading(s);
+      const Eigen::Vector2d t(std::cos(h), std::sin(h));
+      const Eigen::Vector2d r = q - point(s);
+      const double lateral = t.x() * r.y() - t.y() * r.x();
+      const double denom = 1.0 - curvature(s) * lateral;
+      if (!(denom > 1e-3)) break;  // beyond the centre of curvature: keep the chord foot
+      s = std::clamp(s + r.dot(t) / denom, s_.front(), s_.back());
+    }
+  }
+  const double h = heading(s);
   const Eigen::Vector2d tangent(std::cos(h), std::sin(h));
+  out.foot = point(s);
   const Eigen::Vector2d r = q - out.foot;
-  out.state.s = s_[i] + best_t * (s_[i + 1] - s_[i]);
+  out.state.s = s;
   out.state.y = tangent.x() * r.y() - tangent.y() * r.x();  // left of the tangent > 0
   out.state.theta = control::wrap_angle(pose.yaw - h);
-  out.state.curvature = curvature_[i] + best_t * (curvature_[i + 1] - curvature_[i]);
+  out.state.curvature = curvature(s);
   return out;
 }
 

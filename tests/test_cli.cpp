@@ -1,0 +1,129 @@
+// The edgetrack command line as a user runs it.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string output;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(EDGETRACK_BIN) + " " + args + " 2>&1";
+  Result r{-1, ""};
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  char buf[4096];
+  while (fgets(buf, sizeof buf, pipe)) r.output += buf;
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("edgetrack_test_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+// Rows of a CSV file as columns by name.
+std::map<std::string, std::vector<double>> read_csv(const fs::path& file, std::vector<std::string>& header) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  std::stringstream hs(line);
+  for (std::string h; std::getline(hs, h, ',');) header.push_back(h);
+  std::map<std::string, std::vector<double>> cols;
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::string cell;
+    for (std::size_t i = 0; std::getline(ls, cell, ',') && i < header.size(); ++i) {
+      cols[header[i]].push_back(std::stod(cell));
+    }
+  }
+  return cols;
+}
+
+}  // namespace
+
+TEST(Cli, HelpListsTheSubcommands) {
+  const Result r = run("--help");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_THAT(r.output, HasSubstr("control-sim"));
+  EXPECT_THAT(r.output, HasSubstr("robot-config"));
+  const Result sub = run("control-sim --help");
+  EXPECT_EQ(sub.code, 0);
+  EXPECT_THAT(sub.output, HasSubstr("--robot"));
+  EXPECT_THAT(sub.output, HasSubstr("--y-d"));
+}
+
+TEST(Cli, ControlSimLogDecaysAsTheGainsPromise) {
+  const fs::path out = temp_dir("cs");
+  const Result r = run("control-sim --robot 4ws --path straight --y-d 1.5 --y0 2.0 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::vector<std::string> header;
+  const auto cols = read_csv(out / "log.csv", header);
+  for (const char* c : {"t", "s", "y", "theta", "curvature", "theta_d", "theta_col_left", "theta_col_right",
+                        "v", "omega", "delta_f", "delta_r", "x_world", "y_world", "yaw"}) {
+    EXPECT_NE(std::find(header.begin(), header.end(), c), header.end()) << c;
+  }
+  const auto& s = cols.at("s");
+  const auto& y = cols.at("y");
+  ASSERT_GT(s.size(), 100u);
+  EXPECT_NEAR(y.front(), 2.0, 1e-6);
+  // e_y(s) ~ 0.5 exp(-0.5 (s - s0)): at one settling distance (6 m) it is ~5 %.
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double d = s[i] - s.front();
+    if (d > 6.5) {
+      EXPECT_LT(std::abs(y[i] - 1.5), 0.025) << d;
+    }
+    if (d > 1.0 && d < 3.0) {
+      EXPECT_GT(y[i] - 1.5, 0.1) << d;
+    }
+  }
+  for (const char* png : {"error_y.png", "heading.png", "theta2.png"}) {
+    EXPECT_GT(fs::file_size(out / png), 1000u) << png;
+  }
+  fs::remove_all(out);
+}
+
+TEST(Cli, ControlSimWithoutYdUsesThePresetOffset) {
+  const fs::path out = temp_dir("cs_default");
+  const Result r = run("control-sim --robot 4ws --path straight --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::vector<std::string> header;
+  const auto cols = read_csv(out / "log.csv", header);
+  EXPECT_NEAR(cols.at("y").back(), -1.5, 0.01);  // the paper's row on the left at 1.5 m
+  fs::remove_all(out);
+}
+
+TEST(Cli, BadConfigurationFailsWithTheFieldName) {
+  const fs::path dir = temp_dir("badcfg");
+  fs::create_directories(dir);
+  std::ofstream(dir / "bad.yaml") << "robot: car\ngains:\n  k_theta: 2.0\n";
+  const Result r = run("control-sim --robot car --config " + (dir / "bad.yaml").string() + " --out " +
+                       (dir / "out").string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.output, HasSubstr("gains.k_theta"));
+  const Result unknown = run("control-sim --robot boat --out " + (dir / "out").string());
+  EXPECT_NE(unknown.code, 0);
+  EXPECT_THAT(unknown.output, HasSubstr("boat"));
+  fs::remove_all(dir);
+}
