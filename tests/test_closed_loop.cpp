@@ -203,3 +203,25 @@ TEST(Corner, ConvexCornerIsTrackedAndNeverCrossed) {
     EXPECT_LT(c.steady_max, 0.01) << ec::to_string(kind);
   }
 }
+
+TEST(FourWheelSteering, ConstantRearSideslipGivesThePredictedOffset) {
+  // With a rear slip beta, straight steady state: the true course is parallel
+  // to Γ (theta_2 = -beta) and the yaw rate is 0 (tan dF = tan(dR + beta)).
+  // Eq. (17) then needs k_theta (tan theta_2 - tan theta_d) = beta / L, so
+  // tan theta_d = -beta (1 + 1 / (L k_theta)) and, by Eq. (6),
+  // e_y = beta (1 + 1 / (L k_theta)) / |k_y| (small angles): a bias no
+  // integral term removes, as expected of the paper's laws.
+  ed::RobotModel m = ed::robot_preset(RobotKind::FourWheelSteering);
+  const double beta = deg2rad(2.0);
+  const auto path = ed::reference_path(ed::PathKind::Straight, ec::Side::Left, {});
+  ed::RobotSimConfig sim = ed::sim_config(m);
+  sim.slip_rear = beta;
+  ed::ClosedLoopOptions o;
+  o.y0 = m.controller.y_d;
+  const auto log = ed::run_closed_loop(path, m, sim, o);
+  ASSERT_GT(log.size(), 100u);
+  const double e_final = log.back().truth.y - m.controller.y_d;
+  const double L = m.controller.geometry.wheelbase, k_t = m.controller.gains.k_theta;
+  const double predicted = std::tan(beta) * (1.0 + 1.0 / (L * k_t)) / std::abs(m.controller.gains.k_y);
+  EXPECT_NEAR(e_final, predicted, 0.03 * predicted);
+}
