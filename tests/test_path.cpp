@@ -80,3 +80,21 @@ TEST(ReferencePaths, CornerTurnsNinetyDegrees) {
   }
   EXPECT_THROW(ed::path_kind_from_string("zigzag"), std::invalid_argument);
 }
+
+TEST(Path2, FromSamplesKeepsAnalyticHeadingAndCurvature) {
+  std::vector<Eigen::Vector2d> pts;
+  std::vector<double> h, c;
+  const double r = 8.0;
+  for (int i = 0; i <= 400; ++i) {
+    const double a = i * 0.005;  // heading wraps nowhere here, but is unwrapped anyway
+    pts.emplace_back(r * std::sin(a), r - r * std::cos(a));
+    h.push_back(ec::wrap_angle(a));
+    c.push_back(1.0 / r);
+  }
+  const auto p = ed::Path2::from_samples(pts, h, c);
+  const auto proj = p.project(p.pose_at(6.0, -1.0, 0.05));
+  EXPECT_NEAR(proj.state.s, 6.0, 1e-4);
+  EXPECT_NEAR(proj.state.y, -1.0, 1e-5);
+  EXPECT_NEAR(proj.state.curvature, 1.0 / r, 1e-12);
+  EXPECT_THROW(ed::Path2::from_samples(pts, h, {}), std::invalid_argument);
+}

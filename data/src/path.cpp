@@ -79,6 +79,31 @@ Path2 Path2::from_points(const std::vector<Eigen::Vector2d>& points) {
   return path;
 }
 
+Path2 Path2::from_samples(const std::vector<Eigen::Vector2d>& points,
+                          const std::vector<double>& headings,
+                          const std::vector<double>& curvatures) {
+  if (points.size() != headings.size() || points.size() != curvatures.size()) {
+    throw std::invalid_argument("Path2: points, headings and curvatures differ in size");
+  }
+  Path2 path;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector2d& q = points[i];
+    if (!q.allFinite() || !std::isfinite(headings[i]) || !std::isfinite(curvatures[i])) {
+      throw std::invalid_argument("Path2: non-finite sample");
+    }
+    if (!path.p_.empty() && (q - path.p_.back()).norm() < 1e-9) continue;
+    path.s_.push_back(path.p_.empty() ? 0.0 : path.s_.back() + (q - path.p_.back()).norm());
+    path.p_.push_back(q);
+    const double h = path.heading_.empty()
+                         ? headings[i]
+                         : path.heading_.back() + control::wrap_angle(headings[i] - path.heading_.back());
+    path.heading_.push_back(h);
+    path.curvature_.push_back(curvatures[i]);
+  }
+  if (path.p_.size() < 2) throw std::invalid_argument("Path2: needs at least 2 distinct points");
+  return path;
+}
+
 std::size_t Path2::index_at(double s) const {
   const auto it = std::upper_bound(s_.begin(), s_.end(), s);
   const std::size_t i = it == s_.begin() ? 0 : static_cast<std::size_t>(it - s_.begin()) - 1;

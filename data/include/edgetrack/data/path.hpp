@@ -39,6 +39,13 @@ class Path2 {
   // A polyline; heading and curvature from central differences. Needs >= 2
   // distinct points; throws std::invalid_argument otherwise.
   static Path2 from_points(const std::vector<Eigen::Vector2d>& points);
+  // Samples of a smooth curve with their own (analytic) heading and
+  // curvature, e.g. a fitted spline sampled densely. Arc length from the
+  // points. Needs >= 2 distinct points and equal sizes; throws
+  // std::invalid_argument otherwise.
+  static Path2 from_samples(const std::vector<Eigen::Vector2d>& points,
+                            const std::vector<double>& headings,
+                            const std::vector<double>& curvatures);
 
   double length() const { return s_.empty() ? 0.0 : s_.back(); }
   std::size_t size() const { return s_.size(); }
