@@ -1,5 +1,19 @@
-# edgetrack::perception — placeholder target; its sources arrive with the perception
-# issue (see ../shared/ARCHITECTURE.md). Links its dependencies already so
-# consumers can depend on the target name now.
-edgetrack_add_library(perception INTERFACE)
-target_link_libraries(edgetrack_perception INTERFACE edgetrack::data)
+# edgetrack::perception — ground removal, clustering, structure models, side
+# selection, edge fitting (CGAL + smoothing spline) and the Frenet state.
+# PCL and CGAL stay in the .cpp files (compile time).
+set(EDGETRACK_PERCEPTION_SOURCES
+  # edge fitting (edge_fit.hpp)
+  )
+if(EDGETRACK_PERCEPTION_SOURCES)
+  edgetrack_add_library(perception ${EDGETRACK_PERCEPTION_SOURCES})
+  target_include_directories(edgetrack_perception PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(edgetrack_perception PUBLIC edgetrack::data
+    PRIVATE CGAL::CGAL ${PCL_LIBRARIES})
+  target_include_directories(edgetrack_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+else()
+  # placeholder until the sources land
+  edgetrack_add_library(perception INTERFACE)
+  target_link_libraries(edgetrack_perception INTERFACE edgetrack::data)
+endif()
