@@ -1,5 +1,10 @@
-# edgetrack::fusion — placeholder target; its sources arrive with the perception
-# issue (see ../shared/ARCHITECTURE.md). Links its dependencies already so
-# consumers can depend on the target name now.
-edgetrack_add_library(fusion INTERFACE)
-target_link_libraries(edgetrack_fusion INTERFACE edgetrack::data)
+# edgetrack::fusion — scans into odom and the OctoMap local map. OctoMap stays
+# in the .cpp files.
+edgetrack_add_library(fusion
+  src/scan_transform.cpp
+  src/local_map.cpp)
+target_include_directories(edgetrack_fusion PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(edgetrack_fusion PUBLIC edgetrack::data PRIVATE octomap octomath)
+target_include_directories(edgetrack_fusion SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

@@ -36,3 +36,6 @@ add_test(NAME consumer_find_package
   COMMAND ${CMAKE_COMMAND} -E env CMAKE_BUILD_PARALLEL_LEVEL=2
           sh -c "${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/consumer -B ${CMAKE_BINARY_DIR}/consumer -Dedgetrack_DIR=${CMAKE_BINARY_DIR} -DCMAKE_BUILD_TYPE=Release >/dev/null && ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR}/consumer >/dev/null && ${CMAKE_BINARY_DIR}/consumer/consumer")
 set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 300)
+
+edgetrack_add_test(test_fusion test_fusion.cpp)
+target_link_libraries(test_fusion PRIVATE edgetrack::fusion)

@@ -1,0 +1,70 @@
+#pragma once
+// Accumulation of scans in the odom frame in an OctoMap occupancy tree with
+// ray-cast free space, a sliding window, and a region-of-interest output.
+//
+// OctoMap decides WHICH space is occupied; the points we hand on are the mean
+// of the raw points that fell in each occupied voxel, not the voxel centres:
+// at 0.10 m a centre alone can bias a trunk centre by several centimetres on a
+// row parallel to an axis. No OctoMap type appears here (compile time).
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace edgetrack::fusion {
+
+struct LocalMapConfig {
+  // Voxel edge, m. Cost: insertion ~ number of voxels each ray crosses
+  // (~range / resolution), memory ~ (window / resolution)^2 in 2D, ^3 in 3D.
+  double resolution = 0.10;
+  // Rays are cast up to this range (m); farther points are dropped. Cost ~ linear.
+  double max_range = 20.0;
+  // Voxels farther than this from the robot (m, horizontal) are forgotten, so
+  // memory does not grow with distance travelled.
+  double window = 12.0;
+  // Forget every this many insertions (the sweep over the leaves is O(leaves)).
+  int forget_every = 5;
+  // Clear free space along each ray (stale and moving points disappear).
+  // Off: only hits are recorded (cheaper, but nothing is ever cleared).
+  bool ray_cast = true;
+  // Occupancy model (probabilities): a voxel needs a few hits to be occupied,
+  // a few misses to be cleared.
+  double prob_hit = 0.7;
+  double prob_miss = 0.4;
+  double occupancy_threshold = 0.5;
+};
+
+class LocalMap {
+ public:
+  explicit LocalMap(const LocalMapConfig& config = {});
+  ~LocalMap();
+  LocalMap(LocalMap&&) noexcept;
+  LocalMap& operator=(LocalMap&&) noexcept;
+
+  // Points already in odom; the sensor origin in odom (rays start there).
+  // Non-finite points are ignored.
+  void insert(const std::vector<Eigen::Vector3f>& points_odom, const Eigen::Vector3d& sensor_origin);
+
+  // Forgets voxels farther than `window` from `robot` (horizontal distance).
+  // Called by insert() every `forget_every` insertions with the last origin;
+  // call it directly to force it.
+  void forget_far_from(const Eigen::Vector3d& robot);
+
+  // Per-voxel means of the raw points in occupied voxels within `radius` (m,
+  // horizontal) of `centre`.
+  std::vector<Eigen::Vector3f> occupied_points(const Eigen::Vector3d& centre, double radius) const;
+
+  void clear();
+  std::size_t leaf_count() const;    // octree leaves (occupied and free)
+  std::size_t point_voxels() const;  // voxels holding raw-point means
+  std::size_t memory_bytes() const;  // octree + means, approximate
+  const LocalMapConfig& config() const { return config_; }
+
+ private:
+  struct Impl;
+  LocalMapConfig config_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace edgetrack::fusion
