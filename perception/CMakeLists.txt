@@ -2,6 +2,10 @@
 # selection, edge fitting (CGAL + smoothing spline) and the Frenet state.
 # PCL and CGAL stay in the .cpp files (compile time).
 set(EDGETRACK_PERCEPTION_SOURCES
+  # segmentation (segmentation.hpp)
+  src/segmentation/ground.cpp
+  src/segmentation/clusters.cpp
+  src/segmentation/models.cpp
   # edge fitting (edge_fit.hpp)
   )
 if(EDGETRACK_PERCEPTION_SOURCES)
@@ -9,8 +13,8 @@ if(EDGETRACK_PERCEPTION_SOURCES)
   target_include_directories(edgetrack_perception PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  target_link_libraries(edgetrack_perception PUBLIC edgetrack::data
-    PRIVATE CGAL::CGAL ${PCL_LIBRARIES})
+  target_link_libraries(edgetrack_perception PUBLIC edgetrack::fusion
+    PRIVATE CGAL::CGAL pcl_common pcl_search pcl_kdtree pcl_sample_consensus pcl_segmentation)
   target_include_directories(edgetrack_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 else()
   # placeholder until the sources land

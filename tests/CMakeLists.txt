@@ -39,3 +39,6 @@ set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 300)
 
 edgetrack_add_test(test_fusion test_fusion.cpp)
 target_link_libraries(test_fusion PRIVATE edgetrack::fusion)
+
+edgetrack_add_test(test_segmentation test_segmentation.cpp)
+target_link_libraries(test_segmentation PRIVATE edgetrack::perception)

@@ -51,6 +51,10 @@ TEST(LocalMap, OccupiedPointsAreRawMeansNotVoxelCentres) {
   for (const auto& p : pts) mean_y += p.y();
   mean_y /= static_cast<double>(pts.size());
   EXPECT_NEAR(mean_y, 1.234, 1e-4);
+  // Raw mode hands on the kept raw points: 25 fell in each voxel, the last 8 are kept.
+  const auto raw = map.occupied_points(Eigen::Vector3d::Zero(), 10.0, ef::MapPoints::Raw);
+  EXPECT_EQ(raw.size(), 8 * pts.size());
+  for (const auto& p : raw) EXPECT_NEAR(p.y(), 1.234, 1e-6);
 }
 
 TEST(LocalMap, RayCastingClearsWhatMovedAway) {

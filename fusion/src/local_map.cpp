@@ -11,6 +11,8 @@ namespace {
 struct Mean {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   double count = 0.0;
+  std::vector<Eigen::Vector3f> raw;  // ring buffer of the latest raw points
+  std::size_t next = 0;
 };
 
 // Older hits are down-weighted once a voxel has this many, so a voxel follows
@@ -53,6 +55,13 @@ void LocalMap::insert(const std::vector<Eigen::Vector3f>& points, const Eigen::V
     }
     m.sum += p.cast<double>();
     m.count += 1.0;
+    const auto cap = static_cast<std::size_t>(std::max(0, config_.raw_points_per_voxel));
+    if (m.raw.size() < cap) {
+      m.raw.push_back(p);
+    } else if (cap > 0) {
+      m.raw[m.next] = p;
+      m.next = (m.next + 1) % cap;
+    }
   }
   const octomap::point3d o(static_cast<float>(origin.x()), static_cast<float>(origin.y()),
                            static_cast<float>(origin.z()));
@@ -95,7 +104,8 @@ void LocalMap::forget_far_from(const Eigen::Vector3d& robot) {
   }
 }
 
-std::vector<Eigen::Vector3f> LocalMap::occupied_points(const Eigen::Vector3d& centre, double radius) const {
+std::vector<Eigen::Vector3f> LocalMap::occupied_points(const Eigen::Vector3d& centre, double radius,
+                                                       MapPoints kind) const {
   std::vector<Eigen::Vector3f> out;
   const double r2 = radius * radius;
   for (auto it = impl_->means.begin(); it != impl_->means.end(); ++it) {
@@ -103,7 +113,12 @@ std::vector<Eigen::Vector3f> LocalMap::occupied_points(const Eigen::Vector3d& ce
     const double dx = p.x() - centre.x(), dy = p.y() - centre.y();
     if (dx * dx + dy * dy > r2) continue;
     const octomap::OcTreeNode* node = impl_->tree.search(it->first);
-    if (node && impl_->tree.isNodeOccupied(node)) out.push_back(p.cast<float>());
+    if (!node || !impl_->tree.isNodeOccupied(node)) continue;
+    if (kind == MapPoints::Means) {
+      out.push_back(p.cast<float>());
+    } else {
+      out.insert(out.end(), it->second.raw.begin(), it->second.raw.end());
+    }
   }
   return out;
 }
@@ -116,7 +131,9 @@ void LocalMap::clear() {
 std::size_t LocalMap::leaf_count() const { return impl_->tree.getNumLeafNodes(); }
 std::size_t LocalMap::point_voxels() const { return impl_->means.size(); }
 std::size_t LocalMap::memory_bytes() const {
-  return impl_->tree.memoryUsage() + impl_->means.size() * (sizeof(Mean) + sizeof(octomap::OcTreeKey) + 16);
+  return impl_->tree.memoryUsage() + impl_->means.size() * (sizeof(Mean) + sizeof(octomap::OcTreeKey) + 16 +
+                                 static_cast<std::size_t>(std::max(0, config_.raw_points_per_voxel)) *
+                                     sizeof(Eigen::Vector3f));
 }
 
 }  // namespace edgetrack::fusion

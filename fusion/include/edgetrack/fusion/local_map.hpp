@@ -33,6 +33,15 @@ struct LocalMapConfig {
   double prob_hit = 0.7;
   double prob_miss = 0.4;
   double occupancy_threshold = 0.5;
+  // Raw points kept per voxel (the most recent ones), for fits that need more
+  // than one point per voxel, such as a circle on a 10 cm trunk. Memory ~
+  // occupied voxels x this x 12 bytes.
+  int raw_points_per_voxel = 8;
+};
+
+enum class MapPoints {
+  Means,  // one point per occupied voxel: the mean of its raw points
+  Raw,    // the raw points kept in each occupied voxel
 };
 
 class LocalMap {
@@ -51,9 +60,9 @@ class LocalMap {
   // call it directly to force it.
   void forget_far_from(const Eigen::Vector3d& robot);
 
-  // Per-voxel means of the raw points in occupied voxels within `radius` (m,
-  // horizontal) of `centre`.
-  std::vector<Eigen::Vector3f> occupied_points(const Eigen::Vector3d& centre, double radius) const;
+  // Points of the occupied voxels within `radius` (m, horizontal) of `centre`.
+  std::vector<Eigen::Vector3f> occupied_points(const Eigen::Vector3d& centre, double radius,
+                                               MapPoints kind = MapPoints::Means) const;
 
   void clear();
   std::size_t leaf_count() const;    // octree leaves (occupied and free)

@@ -1,0 +1,72 @@
+#pragma once
+// Segmentation stages (ARCHITECTURE.md data flow): ground removal (3D),
+// Euclidean clustering, and a structure model per cluster. PCL stays in the
+// .cpp files; these functions take and return Eigen types.
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace edgetrack::perception {
+
+struct GroundConfig {
+  // RANSAC plane inlier distance, m. Larger tolerates rough ground but eats
+  // the bottom of trunks. Cost ~ iterations x points.
+  double distance = 0.08;
+  int iterations = 100;
+  // The plane's normal may tilt this much from base z (slopes), deg.
+  double max_slope_deg = 25.0;
+  // Points are downsampled to this voxel before RANSAC (cost), m.
+  double voxel = 0.15;
+  // Kept: points between these heights above the plane, m. The default band
+  // holds trunks and posts, and leaves out grass and weeds below and most of
+  // the canopy above.
+  double band_min = 0.25;
+  double band_max = 1.1;
+};
+
+struct GroundResult {
+  bool found = false;
+  Eigen::Vector4d plane = Eigen::Vector4d(0, 0, 1, 0);  // n.p + d = 0, n up
+  std::vector<Eigen::Vector3f> kept;                     // points in the band
+};
+
+// points in the base frame (z up). When no plane is found (too few points,
+// or only steep planes), the points are kept by their base-frame height.
+GroundResult remove_ground(const std::vector<Eigen::Vector3f>& points, const GroundConfig& config = {});
+
+struct ClusterConfig {
+  double tolerance = 0.25;  // m; must stay below the gap between trunks and a row's far side
+  int min_points = 3;
+  int max_points = 100000;
+};
+
+// 2D Euclidean clusters (PCL, kd-tree). Returns indices into `points`.
+std::vector<std::vector<int>> euclidean_clusters(const std::vector<Eigen::Vector2d>& points,
+                                                 const ClusterConfig& config = {});
+
+struct ModelConfig {
+  double trunk_max_extent = 0.6;    // m: a cluster longer than this is a segment
+  double radius_min = 0.02;         // m, RANSAC circle radius range
+  double radius_max = 0.25;
+  double circle_threshold = 0.02;   // m, circle inlier distance
+  double line_threshold = 0.05;     // m, line inlier distance
+  double segment_sample = 0.15;     // m between edge points along a segment
+};
+
+struct StructureModel {
+  enum class Kind { Trunk, Segment };
+  Kind kind = Kind::Trunk;
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // trunk centre
+  double radius = 0.0;
+  Eigen::Vector2d a = Eigen::Vector2d::Zero(), b = Eigen::Vector2d::Zero();  // segment ends
+  std::vector<Eigen::Vector2d> edge_points;          // what the edge fit uses
+  int support = 0;                                   // points of the cluster
+  bool circle_fitted = false;  // false: too few points, centre = centroid pushed back by the radius prior
+};
+
+// One model per cluster. A LiDAR sees only the near half of a trunk, so its
+// centroid is biased towards the sensor: a RANSAC circle recovers the centre.
+StructureModel fit_structure(const std::vector<Eigen::Vector2d>& cluster, const Eigen::Vector2d& sensor,
+                             const ModelConfig& config = {});
+
+}  // namespace edgetrack::perception

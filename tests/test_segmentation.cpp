@@ -1,0 +1,114 @@
+// Segmentation stages on point sets with known answers.
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "edgetrack/perception/segmentation.hpp"
+
+namespace ep = edgetrack::perception;
+
+namespace {
+
+// The near half of a trunk of radius r at c, seen from `sensor`, with noise.
+std::vector<Eigen::Vector2d> half_trunk(const Eigen::Vector2d& c, double r, const Eigen::Vector2d& sensor,
+                                        double sigma, int n, std::mt19937& rng) {
+  std::normal_distribution<double> noise(0.0, sigma);
+  const Eigen::Vector2d to = (sensor - c).normalized();
+  const double base = std::atan2(to.y(), to.x());
+  std::vector<Eigen::Vector2d> pts;
+  for (int i = 0; i < n; ++i) {
+    const double a = base - 1.3 + 2.6 * i / (n - 1);
+    pts.push_back(c + (r + noise(rng)) * Eigen::Vector2d(std::cos(a), std::sin(a)));
+  }
+  return pts;
+}
+
+}  // namespace
+
+TEST(Models, CircleRecoversTheTrunkCentreNotTheCentroid) {
+  std::mt19937 rng(3);
+  const Eigen::Vector2d sensor(0, 0), c(3.0, -1.5);
+  const auto pts = half_trunk(c, 0.12, sensor, 0.005, 30, rng);
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  for (const auto& p : pts) centroid += p;
+  centroid /= static_cast<double>(pts.size());
+  ASSERT_GT((centroid - c).norm(), 0.05);  // the centroid is biased by ~2r/pi
+  const auto m = ep::fit_structure(pts, sensor);
+  EXPECT_EQ(m.kind, ep::StructureModel::Kind::Trunk);
+  EXPECT_TRUE(m.circle_fitted);
+  EXPECT_LT((m.centre - c).norm(), 0.02);
+  EXPECT_NEAR(m.radius, 0.12, 0.02);
+}
+
+TEST(Models, FewPointsFallBackToAPushedBackCentroid) {
+  std::mt19937 rng(4);
+  const Eigen::Vector2d sensor(0, 0), c(2.0, 1.0);
+  const auto pts = half_trunk(c, 0.1, sensor, 0.0, 3, rng);
+  const auto m = ep::fit_structure(pts, sensor);
+  EXPECT_FALSE(m.circle_fitted);
+  EXPECT_LT((m.centre - c).norm(), 0.06);
+}
+
+TEST(Models, WallIsASegmentWithEvenEdgePoints) {
+  std::vector<Eigen::Vector2d> pts;
+  for (double x = 0; x <= 5.0; x += 0.01) pts.emplace_back(x, 1.0 + 0.002 * std::sin(40 * x));
+  const auto m = ep::fit_structure(pts, Eigen::Vector2d(2.5, 0.0));
+  EXPECT_EQ(m.kind, ep::StructureModel::Kind::Segment);
+  EXPECT_NEAR(m.a.y(), 1.0, 0.01);
+  EXPECT_NEAR(std::abs(m.b.x() - m.a.x()), 5.0, 0.02);
+  EXPECT_GE(m.edge_points.size(), 30u);
+  for (const auto& p : m.edge_points) EXPECT_NEAR(p.y(), 1.0, 0.01);
+}
+
+TEST(Clusters, SeparatesTrunksAndKeepsThemWhole) {
+  std::mt19937 rng(5);
+  std::vector<Eigen::Vector2d> pts;
+  for (int k = 0; k < 6; ++k) {
+    const auto t = half_trunk({2.0 * k, -1.5}, 0.1, {2.0 * k, 0.0}, 0.005, 12, rng);
+    pts.insert(pts.end(), t.begin(), t.end());
+  }
+  pts.emplace_back(50.0, 50.0);  // lone outlier: below min_points
+  const auto clusters = ep::euclidean_clusters(pts);
+  ASSERT_EQ(clusters.size(), 6u);
+  for (const auto& c : clusters) EXPECT_EQ(c.size(), 12u);
+  EXPECT_TRUE(ep::euclidean_clusters({}).empty());
+}
+
+TEST(Ground, RemovesASlopedPlaneAndKeepsTheTrunkBand) {
+  std::mt19937 rng(6);
+  std::normal_distribution<double> n(0.0, 0.02);
+  const double slope = std::tan(10.0 * M_PI / 180.0);
+  std::vector<Eigen::Vector3f> pts;
+  for (double x = -5; x < 15; x += 0.1) {
+    for (double y = -6; y < 6; y += 0.2) {
+      pts.emplace_back(x, y, -0.8 + slope * x + n(rng));  // ground, sensor 0.8 m up
+    }
+  }
+  int trunk_points = 0;
+  for (double z = 0.0; z < 3.0; z += 0.05) {  // a trunk at (6, -1.5), 3 m tall
+    const double g = -0.8 + slope * 6.0;
+    pts.emplace_back(6.0f, -1.5f, static_cast<float>(g + z));
+    trunk_points += (z >= 0.25 && z <= 1.1);
+  }
+  const auto r = ep::remove_ground(pts);
+  ASSERT_TRUE(r.found);
+  EXPECT_NEAR(std::acos(r.plane.z()), 10.0 * M_PI / 180.0, 0.01);
+  int kept_trunk = 0, kept_ground = 0;
+  for (const auto& p : r.kept) {
+    if (std::abs(p.x() - 6.0f) < 1e-3 && std::abs(p.y() + 1.5f) < 1e-3) {
+      ++kept_trunk;
+    } else {
+      ++kept_ground;
+    }
+  }
+  EXPECT_GE(kept_trunk, trunk_points - 1);
+  EXPECT_LE(kept_ground, 5);  // 2 cm noise never reaches 0.25 m
+}
+
+TEST(Ground, NoPlaneKeepsPointsByHeight) {
+  std::vector<Eigen::Vector3f> pts = {{1, 0, 0.5f}, {2, 0, 3.0f}};
+  const auto r = ep::remove_ground(pts);
+  EXPECT_FALSE(r.found);
+  EXPECT_EQ(r.kept.size(), 1u);
+}
