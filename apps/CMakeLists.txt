@@ -1,17 +1,25 @@
 # Shared app code: plots, robot configuration files.
 add_library(edgetrack_app_common STATIC
   common/plot.cpp
-  common/robot_config.cpp)
+  common/robot_config.cpp
+  common/birdseye.cpp
+  common/tracker_config.cpp
+  common/accuracy.cpp)
 target_include_directories(edgetrack_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(edgetrack_app_common
-  PUBLIC edgetrack::data
+  PUBLIC edgetrack::data edgetrack::perception edgetrack::dataset
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs yaml-cpp)
 edgetrack_set_warnings(edgetrack_app_common)
 
 add_executable(edgetrack
   main.cpp
   cmd_control_sim.cpp
-  cmd_robot_config.cpp)
-target_link_libraries(edgetrack PRIVATE edgetrack_app_common CLI11::CLI11 spdlog::spdlog)
+  cmd_robot_config.cpp
+  cmd_generate.cpp
+  cmd_view.cpp
+  cmd_scan2edge.cpp)
+target_link_libraries(edgetrack PRIVATE edgetrack_app_common CLI11::CLI11 spdlog::spdlog pcl_common)
+target_include_directories(edgetrack SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(edgetrack PRIVATE edgetrack::world edgetrack::dataset opencv_core opencv_imgproc opencv_videoio)
 edgetrack_set_warnings(edgetrack)
 install(TARGETS edgetrack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -5,11 +5,17 @@ namespace edgetrack::apps {
 
 // Each subcommand lives in its own cmd_*.cpp and registers itself here.
 void register_control_sim(CLI::App& app);
+void register_generate(CLI::App& app);
+void register_view(CLI::App& app);
 void register_robot_config(CLI::App& app);
+void register_scan2edge(CLI::App& app);
 
 inline void register_commands(CLI::App& app) {
   register_control_sim(app);
   register_robot_config(app);
+  register_generate(app);
+  register_view(app);
+  register_scan2edge(app);
 }
 
 }  // namespace edgetrack::apps

@@ -2,6 +2,7 @@
 #include <exception>
 
 #include <CLI/CLI.hpp>
+#include <pcl/console/print.h>
 #include <spdlog/spdlog.h>
 
 #include "commands.hpp"
@@ -10,6 +11,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "edgetrack: follow a tree row, hedge or wall seen by a LiDAR at a chosen distance\n"
       "(skid-steer, car-like and 4WS robots; Deremetz et al. 2019 control framework)."};
+  // PCL's own console chatter (e.g. "not enough inliers to refine") is not for users.
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Help for every subcommand");
   edgetrack::apps::register_commands(app);

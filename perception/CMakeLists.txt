@@ -6,7 +6,14 @@ set(EDGETRACK_PERCEPTION_SOURCES
   src/segmentation/ground.cpp
   src/segmentation/clusters.cpp
   src/segmentation/models.cpp
+  # the facade (edge_tracker.hpp)
+  src/tracker/edge_tracker.cpp
   # edge fitting (edge_fit.hpp)
+  src/edge_fit/smoothing_spline.cpp
+  src/edge_fit/ordering.cpp
+  src/edge_fit/sampling.cpp
+  src/edge_fit/edge_curve.cpp
+  src/edge_fit/baselines.cpp
   )
 if(EDGETRACK_PERCEPTION_SOURCES)
   edgetrack_add_library(perception ${EDGETRACK_PERCEPTION_SOURCES})

@@ -42,3 +42,13 @@ target_link_libraries(test_fusion PRIVATE edgetrack::fusion)
 
 edgetrack_add_test(test_segmentation test_segmentation.cpp)
 target_link_libraries(test_segmentation PRIVATE edgetrack::perception)
+
+# Worlds, LiDAR simulator, ground truth and dataset I/O (issue 3).
+edgetrack_add_test(test_raycaster test_raycaster.cpp)
+target_link_libraries(test_raycaster PRIVATE edgetrack::world)
+edgetrack_add_test(test_lidar test_lidar.cpp)
+target_link_libraries(test_lidar PRIVATE edgetrack::world)
+edgetrack_add_test(test_sequence test_sequence.cpp)
+target_link_libraries(test_sequence PRIVATE edgetrack::world)
+edgetrack_add_test(test_dataset test_dataset.cpp)
+target_link_libraries(test_dataset PRIVATE edgetrack::dataset)

@@ -123,6 +123,19 @@ std::vector<Eigen::Vector3f> LocalMap::occupied_points(const Eigen::Vector3d& ce
   return out;
 }
 
+std::vector<OccupiedVoxel> LocalMap::occupied_voxels(const Eigen::Vector3d& centre, double radius) const {
+  std::vector<OccupiedVoxel> out;
+  const double r2 = radius * radius;
+  for (const auto& [key, m] : impl_->means) {
+    const Eigen::Vector3d p = m.sum / m.count;
+    const double dx = p.x() - centre.x(), dy = p.y() - centre.y();
+    if (dx * dx + dy * dy > r2) continue;
+    const octomap::OcTreeNode* node = impl_->tree.search(key);
+    if (node && impl_->tree.isNodeOccupied(node)) out.push_back({p.cast<float>(), m.raw});
+  }
+  return out;
+}
+
 void LocalMap::clear() {
   impl_->tree.clear();
   impl_->means.clear();

@@ -35,6 +35,29 @@ bool ransac(const std::vector<Eigen::Vector2d>& pts, int model, double threshold
   return !inliers.indices.empty();
 }
 
+// Kasa's algebraic circle fit: least squares on x^2 + y^2 + D x + E y + F = 0.
+// Closed form; fine for a half-seen trunk and for a filled blob of canopy hits
+// (centre ~ the blob's centre), where a RANSAC circle finds no consensus.
+bool kasa_circle(const std::vector<Eigen::Vector2d>& pts, Eigen::Vector2d& centre, double& radius) {
+  if (pts.size() < 3) return false;
+  Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  const Eigen::Vector2d o = pts.front();  // shift for conditioning
+  for (const auto& q : pts) {
+    const Eigen::Vector2d p = q - o;
+    const Eigen::Vector3d row(p.x(), p.y(), 1.0);
+    a += row * row.transpose();
+    b -= row * p.squaredNorm();
+  }
+  const Eigen::Vector3d x = a.ldlt().solve(b);
+  if (!x.allFinite()) return false;
+  centre = o + Eigen::Vector2d(-0.5 * x(0), -0.5 * x(1));
+  const double r2 = 0.25 * (x(0) * x(0) + x(1) * x(1)) - x(2);
+  if (!(r2 > 0.0)) return false;
+  radius = std::sqrt(r2);
+  return true;
+}
+
 }  // namespace
 
 StructureModel fit_structure(const std::vector<Eigen::Vector2d>& cluster, const Eigen::Vector2d& sensor,
@@ -56,26 +79,34 @@ StructureModel fit_structure(const std::vector<Eigen::Vector2d>& cluster, const 
     hi = std::max(hi, t);
   }
 
-  if (hi - lo <= config.trunk_max_extent) {
+  // A segment (wall, box, hedge face) is long AND thin; anything else is a
+  // trunk, a post or a tree's blob of hits.
+  const double thin = std::sqrt(std::max(eig.eigenvalues()(0), 0.0) / std::max(eig.eigenvalues()(1), 1e-12));
+  if (hi - lo <= config.trunk_max_extent || thin > config.segment_max_thickness_ratio) {
     m.kind = StructureModel::Kind::Trunk;
+    const double depth_of_mean = (mean - sensor).norm();
+    auto behind = [&](const Eigen::Vector2d& c) { return (c - sensor).norm() >= depth_of_mean - 0.02; };
     pcl::ModelCoefficients c;
     pcl::PointIndices in;
-    // A circle from fewer than 5 points of a half-seen trunk is noise.
-    const bool ok = cluster.size() >= 5 &&
-                    ransac(cluster, pcl::SACMODEL_CIRCLE2D, config.circle_threshold, config.radius_min,
-                           config.radius_max, c, in) &&
-                    c.values.size() == 3;
-    // The centre must lie behind the seen surface, not in front of it.
-    if (ok && (Eigen::Vector2d(c.values[0], c.values[1]) - sensor).norm() >= (mean - sensor).norm() - 0.01) {
+    // A circle from fewer than 5 points of a half-seen trunk is noise; a
+    // consensus of less than half the points is not a trunk surface.
+    if (cluster.size() >= 5 &&
+        ransac(cluster, pcl::SACMODEL_CIRCLE2D, config.circle_threshold, config.radius_min, config.radius_max, c,
+               in) &&
+        c.values.size() == 3 && 2 * in.indices.size() >= cluster.size() &&
+        behind(Eigen::Vector2d(c.values[0], c.values[1]))) {
       m.centre = {c.values[0], c.values[1]};
       m.radius = c.values[2];
       m.circle_fitted = true;
+    } else if (Eigen::Vector2d kc; cluster.size() >= 5 && kasa_circle(cluster, kc, m.radius) &&
+                                   m.radius <= 2.0 * config.radius_max && behind(kc) &&
+                                   (kc - mean).norm() <= config.radius_max) {
+      m.centre = kc;
     } else {
-      // Few points: the centroid pushed away from the sensor by the half
-      // extent (a radius prior from what is seen).
+      // Few points: the centroid pushed away from the sensor by the mean
+      // depth of a half circle of the seen size.
       const double r = std::clamp(0.5 * (hi - lo), config.radius_min, config.radius_max);
-      const Eigen::Vector2d away = (mean - sensor).normalized();
-      m.centre = mean + (2.0 / M_PI) * r * away;  // mean depth of a half circle
+      m.centre = mean + (2.0 / M_PI) * r * (mean - sensor).normalized();
       m.radius = r;
     }
     m.edge_points = {m.centre};

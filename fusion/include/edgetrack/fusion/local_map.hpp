@@ -44,6 +44,11 @@ enum class MapPoints {
   Raw,    // the raw points kept in each occupied voxel
 };
 
+struct OccupiedVoxel {
+  Eigen::Vector3f mean = Eigen::Vector3f::Zero();  // of every raw point that fell in it
+  std::vector<Eigen::Vector3f> raw;                // the latest raw_points_per_voxel of them
+};
+
 class LocalMap {
  public:
   explicit LocalMap(const LocalMapConfig& config = {});
@@ -63,6 +68,10 @@ class LocalMap {
   // Points of the occupied voxels within `radius` (m, horizontal) of `centre`.
   std::vector<Eigen::Vector3f> occupied_points(const Eigen::Vector3d& centre, double radius,
                                                MapPoints kind = MapPoints::Means) const;
+
+  // The same voxels with their means and raw points: cluster on the means
+  // (one point per voxel: cheap), fit models on the raw points.
+  std::vector<OccupiedVoxel> occupied_voxels(const Eigen::Vector3d& centre, double radius) const;
 
   void clear();
   std::size_t leaf_count() const;    // octree leaves (occupied and free)

@@ -45,9 +45,10 @@ std::vector<std::vector<int>> euclidean_clusters(const std::vector<Eigen::Vector
                                                  const ClusterConfig& config = {});
 
 struct ModelConfig {
-  double trunk_max_extent = 0.6;    // m: a cluster longer than this is a segment
+  double trunk_max_extent = 1.0;    // m: a cluster longer than this may be a segment...
+  double segment_max_thickness_ratio = 0.2;  // ...if its width / length (std) is below this
   double radius_min = 0.02;         // m, RANSAC circle radius range
-  double radius_max = 0.25;
+  double radius_max = 0.3;
   double circle_threshold = 0.02;   // m, circle inlier distance
   double line_threshold = 0.05;     // m, line inlier distance
   double segment_sample = 0.15;     // m between edge points along a segment

@@ -1,0 +1,213 @@
+// edgetrack scan2edge: a dataset in the public format -> per-scan edge and
+// Frenet state (CSV), and, when ground truth is there, an accuracy report.
+// The estimate never reads groundtruth.csv, truth_poses.csv or truth_edge.csv.
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include <spdlog/spdlog.h>
+
+#include "commands.hpp"
+#include "common/accuracy.hpp"
+#include "common/birdseye.hpp"
+#include "common/plot.hpp"
+#include "common/progress.hpp"
+#include "common/tracker_config.hpp"
+#include "edgetrack/control/config.hpp"
+#include "edgetrack/data/dataset.hpp"
+
+namespace edgetrack::apps {
+namespace {
+
+namespace fs = std::filesystem;
+using perception::EdgeEstimate;
+using perception::Method;
+
+struct Options {
+  std::string dataset;
+  std::string out;
+  std::string config;
+  std::string method = "edgetrack";
+  std::string report;
+  double skip = 2.0;
+  int snapshot_every = 0;
+  std::string snapshot_dir;
+};
+
+// A bird's-eye picture of one scan's estimate (odom frame, around the robot).
+void snapshot(const std::string& file, const EdgeEstimate& e, const data::Pose3& base) {
+  const Eigen::Vector2d c(base.x, base.y);
+  BirdsEye view(c - Eigen::Vector2d(12, 12), c + Eigen::Vector2d(12, 12), 800);
+  view.points(e.map_points, cv::Scalar(150, 150, 150), 1);
+  if (e.has_curve) view.polyline(e.curve.points(), cv::Scalar(40, 40, 220), 2);
+  view.points(e.candidates, cv::Scalar(0, 140, 255), 3);
+  view.points(e.edge_points, cv::Scalar(40, 160, 40), 4);
+  view.robot(c, base.yaw, cv::Scalar(200, 90, 30));
+  view.legend({{"map points (occupied voxels)", cv::Scalar(150, 150, 150)},
+               {"structure candidates", cv::Scalar(0, 140, 255)},
+               {"edge points", cv::Scalar(40, 160, 40)},
+               {"fitted edge", cv::Scalar(40, 40, 220)}},
+              e.status + (e.valid ? cv::format("  y %.3f m  theta %.2f deg", e.state.y, control::rad2deg(e.state.theta))
+                                  : std::string()));
+  view.scale_bar();
+  view.save_png(file);
+}
+
+struct MethodRun {
+  Method method;
+  std::vector<EdgeEstimate> estimates;
+};
+
+void write_csv(const std::string& file, const std::vector<EdgeEstimate>& est) {
+  std::ofstream os(file);
+  if (!os) throw std::runtime_error("cannot write " + file);
+  os.precision(10);
+  os << "stamp,valid,s,y,theta,curvature,confidence\n";
+  for (const auto& e : est) {
+    os << e.stamp << ',' << (e.valid ? 1 : 0) << ',';
+    if (e.valid) {
+      os << e.state.s << ',' << e.state.y << ',' << e.state.theta << ',' << e.state.curvature << ','
+         << e.confidence << '\n';
+    } else {
+      os << ",,,,\n";  // never a made-up number
+    }
+  }
+  if (!os) throw std::runtime_error("error while writing " + file);
+}
+
+// Estimates, side by side with the truth (the truth is read only here).
+void write_report(const Options& o, const data::Dataset& d, const std::vector<MethodRun>& runs) {
+  const std::string dir = o.report.empty() ? fs::path(o.out).parent_path().string() : o.report;
+  if (!dir.empty()) fs::create_directories(dir);
+  const std::string prefix = dir.empty() ? "" : dir + "/";
+  const auto travel = travel_distance(d);
+  std::ofstream md(prefix + "report.md");
+  md << "# scan2edge accuracy: " << d.dir << "\n\nScans after the first " << o.skip
+     << " m of true travel where a structure exists; RMS over valid scans.\n\n"
+     << "| method | scored | valid % | y RMS [cm] | y max [cm] | θ RMS [deg] | c RMS [1/m] |\n"
+     << "|---|---|---|---|---|---|---|\n";
+  LinePlot plot{"Lateral error vs true s", "s (ground truth) [m]", "y_est - y_true [cm]", {}};
+  const char* colours[] = {"blue", "orange", "green"};
+  int k = 0;
+  for (const auto& r : runs) {
+    const Score s = score(r.estimates, d.groundtruth, travel, o.skip);
+    spdlog::info("{:>9}: scored {:4}  valid {:6.2f} %  y RMS {:6.2f} cm  max {:6.2f} cm  theta RMS {:5.2f} deg  "
+                 "c RMS {:.4f} 1/m",
+                 to_string(r.method), s.scored, 100 * s.valid_fraction, 100 * s.rms_y, 100 * s.max_y,
+                 control::rad2deg(s.rms_theta), s.rms_curvature);
+    char line[256];
+    std::snprintf(line, sizeof line, "| %s | %zu | %.2f | %.2f | %.2f | %.3f | %.4f |\n", to_string(r.method), s.scored,
+                  100 * s.valid_fraction, 100 * s.rms_y, 100 * s.max_y, control::rad2deg(s.rms_theta),
+                  s.rms_curvature);
+    md << line;
+    std::vector<double> xs, ys;
+    for (std::size_t i = 0; i < r.estimates.size() && i < d.groundtruth.size(); ++i) {
+      const auto& t = d.groundtruth[i].state;
+      if (!t) continue;
+      xs.push_back(t->s);
+      ys.push_back(r.estimates[i].valid ? 100.0 * (r.estimates[i].state.y - t->y) : std::nan(""));
+    }
+    plot.series.push_back(make_series(to_string(r.method), xs, ys, colours[k++ % 3]));
+  }
+  save_plot(plot, prefix + "error_y.png");
+  spdlog::info("report: {}report.md, {}error_y.png", prefix, prefix);
+}
+
+void run(Options o) {
+  if (o.snapshot_dir.empty()) o.snapshot_dir = (fs::path(o.out).parent_path() / "snapshots").string();
+  const data::Dataset d = data::read_dataset(o.dataset);
+  perception::TrackerConfig config = o.config.empty() ? perception::TrackerConfig{} : load_tracker_config(o.config);
+  if (!d.meta.odometry) config.accumulate = false;  // unknown motion: scan by scan
+  std::vector<Method> methods;
+  if (o.method == "all") {
+    methods = {Method::EdgeTrack, Method::Poly2, Method::Line};
+  } else {
+    methods = {perception::method_from_string(o.method)};
+  }
+
+  std::vector<std::vector<Eigen::Vector3f>> scans(d.size());
+  {
+    Progress progress("loading scans", d.size());
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      scans[i] = data::read_scan(d.scan_path(i));
+      progress.update(i + 1);
+    }
+  }
+  const bool is_3d = d.meta.sensor == data::SensorKind::Lidar3D;
+  spdlog::info("scan2edge: {} scans ({}), side {}, y_d {:+.2f} m{}", d.size(), data::to_string(d.meta.sensor),
+               control::to_string(d.meta.side), d.meta.y_d, d.meta.odometry ? "" : ", no odometry: scan by scan");
+
+  std::vector<MethodRun> runs;
+  for (Method m : methods) {
+    perception::TrackerConfig c = config;
+    c.method = m;
+    perception::EdgeTracker tracker(c, d.meta.sensor_pose, is_3d);
+    MethodRun r{m, {}};
+    r.estimates.reserve(d.size());
+    Progress progress(std::string("scan2edge ") + to_string(m), d.size());
+    std::vector<double> total, t_map, t_cluster, t_model, t_fit, t_ground;
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      const data::SideChange side = data::side_at(d.meta, d.poses[i].stamp);
+      perception::ScanInput in{d.poses[i].stamp, &scans[i], d.poses[i].pose, side.side, side.y_d};
+      r.estimates.push_back(tracker.process(in));
+      if (o.snapshot_every > 0 && i % static_cast<std::size_t>(o.snapshot_every) == 0 && runs.empty()) {
+        fs::create_directories(o.snapshot_dir);
+        snapshot(o.snapshot_dir + cv::format("/scan_%06zu.png", i), r.estimates.back(), d.poses[i].pose);
+      }
+      const auto& t = r.estimates.back().times;
+      total.push_back(t.total);
+      t_ground.push_back(t.ground);
+      t_map.push_back(t.map);
+      t_cluster.push_back(t.cluster);
+      t_model.push_back(t.model);
+      t_fit.push_back(t.fit);
+      progress.update(i + 1);
+    }
+    progress.finish();
+    const Percentiles p = percentiles(total);
+    std::size_t valid = 0;
+    std::map<std::string, std::size_t> reasons;
+    for (const auto& e : r.estimates) {
+      valid += e.valid;
+      if (!e.valid) ++reasons[e.status];
+    }
+    for (const auto& [why, n] : reasons) spdlog::info("{:>9}  invalid: {} x '{}'", "", n, why);
+    spdlog::info("{:>9}: {}/{} valid; per-scan time (in memory, one thread) median {:.3f} ms, p95 {:.3f} ms, "
+                 "p99 {:.3f} ms",
+                 to_string(m), valid, d.size(), p.median, p.p95, p.p99);
+    spdlog::info("{:>9}  stage medians [ms]: ground {:.3f}, map {:.3f}, cluster {:.3f}, models {:.3f}, fit {:.3f}",
+                 "", percentiles(t_ground).median, percentiles(t_map).median, percentiles(t_cluster).median,
+                 percentiles(t_model).median, percentiles(t_fit).median);
+    runs.push_back(std::move(r));
+  }
+  const fs::path out(o.out);
+  if (out.has_parent_path()) fs::create_directories(out.parent_path());
+  write_csv(o.out, runs.front().estimates);
+  spdlog::info("wrote {} ({} rows, method {})", o.out, d.size(), to_string(runs.front().method));
+  if (!d.groundtruth.empty()) write_report(o, d, runs);
+}
+
+}  // namespace
+
+void register_scan2edge(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "scan2edge",
+      "Estimate the followed edge and the Frenet state (s, y, theta, curvature) at every scan\n"
+      "of a dataset in the public format (../shared/ARCHITECTURE.md). Writes\n"
+      "stamp,valid,s,y,theta,curvature,confidence, one row per scan; invalid scans have empty\n"
+      "fields. With groundtruth.csv present, also prints and writes an accuracy report.");
+  cmd->add_option("dataset", o->dataset, "Dataset directory")->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("--out", o->out, "Output CSV file")->required();
+  cmd->add_option("--config", o->config, "Perception YAML (see config/perception.yaml)")->check(CLI::ExistingFile);
+  cmd->add_option("--method", o->method, "edgetrack | poly2 | line | all (the CSV then holds edgetrack's rows)")
+      ->check(CLI::IsMember({"edgetrack", "poly2", "line", "all"}))
+      ->capture_default_str();
+  cmd->add_option("--report", o->report, "Report directory (default: next to the CSV)");
+  cmd->add_option("--snapshot-every", o->snapshot_every, "Write a bird's-eye PNG of every K-th scan's estimate");
+  cmd->add_option("--snapshot-dir", o->snapshot_dir, "Where the snapshots go (default: next to the CSV)");
+  cmd->add_option("--skip", o->skip, "Metres of true travel not scored at the start")->capture_default_str();
+  cmd->callback([o]() { run(*o); });
+}
+
+}  // namespace edgetrack::apps

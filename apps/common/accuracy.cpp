@@ -1,0 +1,65 @@
+#include "accuracy.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "edgetrack/control/laws.hpp"
+
+namespace edgetrack::apps {
+
+std::vector<double> travel_distance(const data::Dataset& d) {
+  const auto& poses = d.truth_poses.size() == d.poses.size() ? d.truth_poses : d.poses;
+  std::vector<double> out(poses.size(), 0.0);
+  for (std::size_t i = 1; i < poses.size(); ++i) {
+    out[i] = out[i - 1] + std::hypot(poses[i].pose.x - poses[i - 1].pose.x, poses[i].pose.y - poses[i - 1].pose.y);
+  }
+  return out;
+}
+
+Score score(const std::vector<perception::EdgeEstimate>& est, const std::vector<data::GroundTruthRow>& truth,
+            const std::vector<double>& travel, double skip) {
+  Score s;
+  double sy = 0.0, st = 0.0, sc = 0.0;
+  const std::size_t n = std::min({est.size(), truth.size(), travel.size()});
+  for (std::size_t i = 0; i < n; ++i) {
+    if (travel[i] < skip || !truth[i].state) continue;
+    ++s.scored;
+    if (!est[i].valid) continue;
+    ++s.valid;
+    const auto& t = *truth[i].state;
+    const auto& e = est[i].state;
+    const double ey = e.y - t.y;
+    const double et = control::wrap_angle(e.theta - t.theta);
+    const double ec = e.curvature - t.curvature;
+    sy += ey * ey;
+    st += et * et;
+    sc += ec * ec;
+    s.max_y = std::max(s.max_y, std::abs(ey));
+  }
+  if (s.scored) s.valid_fraction = static_cast<double>(s.valid) / static_cast<double>(s.scored);
+  if (s.valid) {
+    const double v = static_cast<double>(s.valid);
+    s.rms_y = std::sqrt(sy / v);
+    s.rms_theta = std::sqrt(st / v);
+    s.rms_curvature = std::sqrt(sc / v);
+  }
+  return s;
+}
+
+Percentiles percentiles(std::vector<double> v) {
+  Percentiles p;
+  if (v.empty()) return p;
+  std::sort(v.begin(), v.end());
+  auto at = [&](double q) {
+    const double pos = q * static_cast<double>(v.size() - 1);
+    const auto i = static_cast<std::size_t>(pos);
+    const double f = pos - static_cast<double>(i);
+    return i + 1 < v.size() ? v[i] * (1.0 - f) + v[i + 1] * f : v[i];
+  };
+  p.median = at(0.5);
+  p.p95 = at(0.95);
+  p.p99 = at(0.99);
+  return p;
+}
+
+}  // namespace edgetrack::apps

@@ -1,0 +1,35 @@
+#pragma once
+// Accuracy of per-scan edge estimates against ground truth, and timing
+// summaries: what scan2edge and bench report.
+#include <vector>
+
+#include "edgetrack/data/dataset.hpp"
+#include "edgetrack/perception/edge_tracker.hpp"
+
+namespace edgetrack::apps {
+
+struct Score {
+  std::size_t scored = 0;      // scans that count: past the first metres, structure present
+  std::size_t valid = 0;       // of those, with valid = 1
+  double valid_fraction = 0.0;
+  double rms_y = 0.0;          // m, over valid scored scans
+  double max_y = 0.0;          // m
+  double rms_theta = 0.0;      // rad
+  double rms_curvature = 0.0;  // 1/m
+};
+
+// Distance travelled at each scan (m), from the true poses when the dataset
+// has them, else from odometry.
+std::vector<double> travel_distance(const data::Dataset& dataset);
+
+// Counts the scans after the first `skip` m of travel where ground truth has a
+// structure. s is not scored (its origin is arbitrary).
+Score score(const std::vector<perception::EdgeEstimate>& estimates, const std::vector<data::GroundTruthRow>& truth,
+            const std::vector<double>& travel, double skip = 2.0);
+
+struct Percentiles {
+  double median = 0.0, p95 = 0.0, p99 = 0.0;
+};
+Percentiles percentiles(std::vector<double> values);
+
+}  // namespace edgetrack::apps

@@ -1,0 +1,130 @@
+#include "tracker_config.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "yaml_reader.hpp"
+
+namespace edgetrack::apps {
+namespace {
+
+void require(const Reader& r, const YAML::Node& node, const std::string& field, bool ok, const char* what) {
+  if (!ok) r.fail(node, field, what);
+}
+
+}  // namespace
+
+perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, const std::string& source) {
+  Reader r(source);
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(source + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+  }
+  perception::TrackerConfig c;
+  if (root.IsNull()) return c;
+  r.check_keys(root, "", {"method", "accumulate", "roi_radius", "max_pose_jump", "line_threshold", "map", "ground",
+                          "cluster", "model", "selection", "fit", "validity"});
+  if (root["method"]) {
+    try {
+      c.method = perception::method_from_string(root["method"].as<std::string>());
+    } catch (const std::exception& e) {
+      r.fail(root["method"], "method", e.what());
+    }
+  }
+  r.boolean(root, "", "accumulate", c.accumulate);
+  r.number(root, "", "roi_radius", c.roi_radius);
+  r.number(root, "", "max_pose_jump", c.max_pose_jump);
+  r.number(root, "", "line_threshold", c.line_threshold);
+  if (const YAML::Node m = root["map"]) {
+    r.check_keys(m, "map", {"resolution", "max_range", "window", "forget_every", "ray_cast", "prob_hit", "prob_miss",
+                            "occupancy_threshold", "raw_points_per_voxel"});
+    r.number(m, "map", "resolution", c.map.resolution);
+    r.number(m, "map", "max_range", c.map.max_range);
+    r.number(m, "map", "window", c.map.window);
+    r.integer(m, "map", "forget_every", c.map.forget_every);
+    r.boolean(m, "map", "ray_cast", c.map.ray_cast);
+    r.number(m, "map", "prob_hit", c.map.prob_hit);
+    r.number(m, "map", "prob_miss", c.map.prob_miss);
+    r.number(m, "map", "occupancy_threshold", c.map.occupancy_threshold);
+    r.integer(m, "map", "raw_points_per_voxel", c.map.raw_points_per_voxel);
+    require(r, m, "map.resolution", c.map.resolution >= 0.01 && c.map.resolution <= 1.0, "must be in [0.01, 1] m");
+    require(r, m, "map.prob_hit", c.map.prob_hit > 0.5 && c.map.prob_hit < 1.0, "must be in (0.5, 1)");
+    require(r, m, "map.prob_miss", c.map.prob_miss > 0.0 && c.map.prob_miss < 0.5, "must be in (0, 0.5)");
+  }
+  if (const YAML::Node g = root["ground"]) {
+    r.check_keys(g, "ground", {"distance", "iterations", "max_slope_deg", "voxel", "band_min", "band_max"});
+    r.number(g, "ground", "distance", c.ground.distance);
+    r.integer(g, "ground", "iterations", c.ground.iterations);
+    r.number(g, "ground", "max_slope_deg", c.ground.max_slope_deg);
+    r.number(g, "ground", "voxel", c.ground.voxel);
+    r.number(g, "ground", "band_min", c.ground.band_min);
+    r.number(g, "ground", "band_max", c.ground.band_max);
+    require(r, g, "ground.band_max", c.ground.band_max > c.ground.band_min, "must be above band_min");
+  }
+  if (const YAML::Node k = root["cluster"]) {
+    r.check_keys(k, "cluster", {"tolerance", "min_points", "max_points"});
+    r.number(k, "cluster", "tolerance", c.cluster.tolerance);
+    r.integer(k, "cluster", "min_points", c.cluster.min_points);
+    r.integer(k, "cluster", "max_points", c.cluster.max_points);
+    require(r, k, "cluster.tolerance", c.cluster.tolerance > 0.0, "must be > 0");
+  }
+  if (const YAML::Node m = root["model"]) {
+    r.check_keys(m, "model", {"trunk_max_extent", "segment_max_thickness_ratio", "radius_min", "radius_max", "circle_threshold", "line_threshold",
+                              "segment_sample"});
+    r.number(m, "model", "trunk_max_extent", c.model.trunk_max_extent);
+    r.number(m, "model", "segment_max_thickness_ratio", c.model.segment_max_thickness_ratio);
+    r.number(m, "model", "radius_min", c.model.radius_min);
+    r.number(m, "model", "radius_max", c.model.radius_max);
+    r.number(m, "model", "circle_threshold", c.model.circle_threshold);
+    r.number(m, "model", "line_threshold", c.model.line_threshold);
+    r.number(m, "model", "segment_sample", c.model.segment_sample);
+    require(r, m, "model.segment_sample", c.model.segment_sample > 0.0, "must be > 0");
+  }
+  if (const YAML::Node s = root["selection"]) {
+    r.check_keys(s, "selection", {"lateral_margin", "ahead", "behind", "gate", "gate_growth", "row_gap",
+                                  "seed_length", "chain_step", "chain_tolerance", "chain_tolerance_per_m"});
+    r.number(s, "selection", "seed_length", c.selection.seed_length);
+    r.number(s, "selection", "chain_step", c.selection.chain_step);
+    r.number(s, "selection", "chain_tolerance", c.selection.chain_tolerance);
+    r.number(s, "selection", "chain_tolerance_per_m", c.selection.chain_tolerance_per_m);
+    r.number(s, "selection", "lateral_margin", c.selection.lateral_margin);
+    r.number(s, "selection", "ahead", c.selection.ahead);
+    r.number(s, "selection", "behind", c.selection.behind);
+    r.number(s, "selection", "gate", c.selection.gate);
+    r.number(s, "selection", "gate_growth", c.selection.gate_growth);
+    r.number(s, "selection", "row_gap", c.selection.row_gap);
+  }
+  if (const YAML::Node f = root["fit"]) {
+    r.check_keys(f, "fit", {"noise_sigma", "smoothing", "knot_spacing", "sample_step", "max_gap", "extrapolate",
+                            "min_points"});
+    r.number(f, "fit", "noise_sigma", c.fit.noise_sigma);
+    r.number(f, "fit", "smoothing", c.fit.smoothing);
+    r.number(f, "fit", "knot_spacing", c.fit.knot_spacing);
+    r.number(f, "fit", "sample_step", c.fit.sample_step);
+    r.number(f, "fit", "max_gap", c.fit.max_gap);
+    r.number(f, "fit", "extrapolate", c.fit.extrapolate);
+    r.integer(f, "fit", "min_points", c.fit.min_points);
+    require(r, f, "fit.noise_sigma", c.fit.noise_sigma > 0.0, "must be > 0");
+    require(r, f, "fit.sample_step", c.fit.sample_step > 0.0, "must be > 0");
+  }
+  if (const YAML::Node v = root["validity"]) {
+    r.check_keys(v, "validity", {"min_points", "front_margin", "back_margin", "max_rms"});
+    r.integer(v, "validity", "min_points", c.validity.min_points);
+    r.number(v, "validity", "front_margin", c.validity.front_margin);
+    r.number(v, "validity", "back_margin", c.validity.back_margin);
+    r.number(v, "validity", "max_rms", c.validity.max_rms);
+  }
+  return c;
+}
+
+perception::TrackerConfig load_tracker_config(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open the perception configuration");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_tracker_config(ss.str(), path);
+}
+
+}  // namespace edgetrack::apps

@@ -1,0 +1,118 @@
+#pragma once
+// The one facade of perception: a stamped scan and its odometry pose in, the
+// edge Γ and the Frenet state of the reference point out. apps/ stays short.
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "edgetrack/control/types.hpp"
+#include "edgetrack/data/path.hpp"
+#include "edgetrack/data/pose3.hpp"
+#include "edgetrack/fusion/local_map.hpp"
+#include "edgetrack/perception/edge_fit.hpp"
+#include "edgetrack/perception/segmentation.hpp"
+
+namespace edgetrack::perception {
+
+enum class Method { EdgeTrack, Poly2, Line };
+const char* to_string(Method method);
+Method method_from_string(const std::string& name);  // edgetrack|poly2|line; throws std::invalid_argument
+
+struct SelectionConfig {
+  double lateral_margin = 1.5;  // m accepted beyond |y_d| when (re)acquiring the structure
+  double ahead = 14.0;          // m ahead of the reference point searched
+  double behind = 6.0;          // m behind it (the map keeps what was passed)
+  double gate = 0.5;            // m around the previous Γ once tracking
+  double gate_growth = 0.1;     // m of gate per m past the previous Γ's end
+  double row_gap = 1.0;         // m: lateral gap that separates the near row from the next
+  double seed_length = 4.0;     // m ahead and behind where acquisition seeds the row
+  double chain_step = 9.0;      // m: longest step when chaining along the row (gaps)
+  double chain_tolerance = 0.35;       // m off the predicted line accepted per step...
+  double chain_tolerance_per_m = 0.04; // ...plus this per metre of step (curvature)
+};
+
+struct ValidityConfig {
+  int min_points = 3;           // edge points needed for an estimate
+  double front_margin = 0.6;    // m the reference point may pass the last edge point
+  double back_margin = 4.0;     // m it may be before the first one
+  double max_rms = 0.25;        // m, residual above which the fit is rejected
+};
+
+// The edge fit as the tracker uses it: a row seen over a short stretch may
+// have only 3 trunks.
+inline EdgeFitConfig default_fit() {
+  EdgeFitConfig f;
+  f.min_points = 3;
+  return f;
+}
+
+struct TrackerConfig {
+  Method method = Method::EdgeTrack;
+  bool accumulate = true;       // false: scan by scan (odometry: false)
+  double roi_radius = 14.0;     // m around the robot taken from the map
+  double max_pose_jump = 3.0;   // m between consecutive poses: above, the map is reset
+  double line_threshold = 0.1;  // m, RANSAC line baseline
+  fusion::LocalMapConfig map{};
+  GroundConfig ground{};
+  ClusterConfig cluster{};
+  ModelConfig model{};
+  SelectionConfig selection{};
+  EdgeFitConfig fit = default_fit();
+  ValidityConfig validity{};
+};
+
+struct ScanInput {
+  double stamp = 0.0;
+  const std::vector<Eigen::Vector3f>* points = nullptr;  // sensor frame
+  data::Pose3 base_in_odom{};
+  control::Side side = control::Side::Left;
+  double y_d = -1.5;
+};
+
+struct StageTimes {  // ms
+  double transform = 0.0, ground = 0.0, map = 0.0, cluster = 0.0, model = 0.0, select = 0.0,
+         fit = 0.0, total = 0.0;
+};
+
+struct EdgeEstimate {
+  double stamp = 0.0;
+  bool valid = false;
+  control::FrenetState state{};  // meaningful only when valid
+  double confidence = 0.0;       // 0..1
+  std::string status;            // "ok" or why not valid
+  bool has_curve = false;
+  data::Path2 curve;             // Γ in odom (may exist while the state is invalid, e.g. past a row end)
+  std::vector<Eigen::Vector2d> candidates;   // odom, every model's edge points (trunk centres, segment samples)
+  std::vector<Eigen::Vector2d> edge_points;  // odom, those the fit used
+  std::vector<Eigen::Vector2d> map_points;   // odom, the occupied points of the ROI (for views)
+  StageTimes times{};
+};
+
+class EdgeTracker {
+ public:
+  EdgeTracker(const TrackerConfig& config, const data::Pose3& sensor_in_base, bool sensor_3d);
+  EdgeEstimate process(const ScanInput& scan);
+  void reset();
+  const TrackerConfig& config() const { return config_; }
+
+ private:
+  std::vector<Eigen::Vector2d> select(const std::vector<Eigen::Vector2d>& candidates, const data::Pose2& robot,
+                                      control::Side side, double y_d) const;
+  EdgeFit fit(const std::vector<Eigen::Vector2d>& points, const data::Pose2& robot) const;
+
+  TrackerConfig config_;
+  data::Pose3 sensor_in_base_;
+  bool sensor_3d_;
+  fusion::LocalMap map_;
+  bool has_last_ = false;
+  double last_stamp_ = 0.0;
+  data::Pose3 last_pose_{};
+  bool tracking_ = false;
+  data::Path2 last_curve_;
+  double s_out_ = 0.0;
+  Eigen::Vector2d last_xy_ = Eigen::Vector2d::Zero();
+  bool has_s_ = false;
+};
+
+}  // namespace edgetrack::perception
