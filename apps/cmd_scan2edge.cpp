@@ -145,7 +145,7 @@ void run(Options o) {
     MethodRun r{m, {}};
     r.estimates.reserve(d.size());
     Progress progress(std::string("scan2edge ") + to_string(m), d.size());
-    std::vector<double> total, t_map, t_cluster, t_model, t_fit, t_ground;
+    std::vector<double> total, t_map, t_cluster, t_model, t_select, t_fit, t_ground;
     for (std::size_t i = 0; i < d.size(); ++i) {
       const data::SideChange side = data::side_at(d.meta, d.poses[i].stamp);
       perception::ScanInput in{d.poses[i].stamp, &scans[i], d.poses[i].pose, side.side, side.y_d};
@@ -161,6 +161,7 @@ void run(Options o) {
       t_cluster.push_back(t.cluster);
       t_model.push_back(t.model);
       t_fit.push_back(t.fit);
+      t_select.push_back(t.select);
       progress.update(i + 1);
     }
     progress.finish();
@@ -175,9 +176,9 @@ void run(Options o) {
     spdlog::info("{:>9}: {}/{} valid; per-scan time (in memory, one thread) median {:.3f} ms, p95 {:.3f} ms, "
                  "p99 {:.3f} ms",
                  to_string(m), valid, d.size(), p.median, p.p95, p.p99);
-    spdlog::info("{:>9}  stage medians [ms]: ground {:.3f}, map {:.3f}, cluster {:.3f}, models {:.3f}, fit {:.3f}",
+    spdlog::info("{:>9}  stage medians [ms]: ground {:.3f}, map {:.3f}, cluster {:.3f}, models {:.3f}, select {:.3f}, fit {:.3f}",
                  "", percentiles(t_ground).median, percentiles(t_map).median, percentiles(t_cluster).median,
-                 percentiles(t_model).median, percentiles(t_fit).median);
+                 percentiles(t_model).median, percentiles(t_select).median, percentiles(t_fit).median);
     runs.push_back(std::move(r));
   }
   const fs::path out(o.out);

@@ -3,7 +3,11 @@
 add_executable(bench_control bench_control.cpp)
 target_link_libraries(bench_control PRIVATE edgetrack::data benchmark::benchmark)
 edgetrack_set_warnings(bench_control)
-# LiDAR simulator speed (2D and 3D scans): build/bin/bench_lidar
+# LiDAR simulator speed (2D and 3D scans): build-data/bin/bench_lidar
 add_executable(bench_lidar bench_lidar.cpp)
 target_link_libraries(bench_lidar PRIVATE edgetrack::world benchmark::benchmark)
 edgetrack_set_warnings(bench_lidar)
+# Edge fitting (edgetrack spline, poly2, RANSAC line) on 50/100/400 points.
+add_executable(bench_edge_fit bench_edge_fit.cpp)
+target_link_libraries(bench_edge_fit PRIVATE edgetrack::perception benchmark::benchmark)
+edgetrack_set_warnings(bench_edge_fit)

@@ -10,6 +10,7 @@ set(EDGETRACK_PERCEPTION_SOURCES
   src/tracker/edge_tracker.cpp
   # edge fitting (edge_fit.hpp)
   src/edge_fit/smoothing_spline.cpp
+  src/edge_fit/reference_arc.cpp
   src/edge_fit/ordering.cpp
   src/edge_fit/sampling.cpp
   src/edge_fit/edge_curve.cpp

@@ -40,9 +40,6 @@ set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 300)
 edgetrack_add_test(test_fusion test_fusion.cpp)
 target_link_libraries(test_fusion PRIVATE edgetrack::fusion)
 
-edgetrack_add_test(test_segmentation test_segmentation.cpp)
-target_link_libraries(test_segmentation PRIVATE edgetrack::perception)
-
 # Worlds, LiDAR simulator, ground truth and dataset I/O (issue 3).
 edgetrack_add_test(test_raycaster test_raycaster.cpp)
 target_link_libraries(test_raycaster PRIVATE edgetrack::world)
@@ -52,3 +49,12 @@ edgetrack_add_test(test_sequence test_sequence.cpp)
 target_link_libraries(test_sequence PRIVATE edgetrack::world)
 edgetrack_add_test(test_dataset test_dataset.cpp)
 target_link_libraries(test_dataset PRIVATE edgetrack::dataset)
+
+edgetrack_add_test(test_segmentation test_segmentation.cpp)
+target_link_libraries(test_segmentation PRIVATE edgetrack::perception)
+
+edgetrack_add_test(test_edge_fit test_edge_fit.cpp)
+target_link_libraries(test_edge_fit PRIVATE edgetrack::perception)
+
+edgetrack_add_test(test_tracker test_tracker.cpp)
+target_link_libraries(test_tracker PRIVATE edgetrack::perception edgetrack::world)

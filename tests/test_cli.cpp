@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -125,5 +126,53 @@ TEST(Cli, BadConfigurationFailsWithTheFieldName) {
   const Result unknown = run("control-sim --robot boat --out " + (dir / "out").string());
   EXPECT_NE(unknown.code, 0);
   EXPECT_THAT(unknown.output, HasSubstr("boat"));
+  fs::remove_all(dir);
+}
+
+TEST(Cli, Scan2EdgeNeverReadsTheGroundTruth) {
+  const fs::path dir = temp_dir("s2e");
+  const fs::path d = dir / "data";
+  ASSERT_EQ(run("generate --world rows-straight --length 12 --seed 5 --out " + d.string()).code, 0);
+  const Result a = run("scan2edge " + d.string() + " --out " + (dir / "a.csv").string());
+  ASSERT_EQ(a.code, 0) << a.output;
+  EXPECT_THAT(a.output, HasSubstr("y RMS"));  // the report, since ground truth is there
+  EXPECT_TRUE(fs::exists(dir / "report.md"));
+  // The same dataset without any truth file.
+  const fs::path bare = dir / "bare";
+  fs::create_directories(bare);
+  fs::copy(d / "scans", bare / "scans");
+  fs::copy(d / "meta.yaml", bare / "meta.yaml");
+  fs::copy(d / "poses.csv", bare / "poses.csv");
+  const Result b = run("scan2edge " + bare.string() + " --out " + (dir / "b.csv").string());
+  ASSERT_EQ(b.code, 0) << b.output;
+  std::ifstream fa(dir / "a.csv"), fb(dir / "b.csv");
+  const std::string ta((std::istreambuf_iterator<char>(fa)), {}), tb((std::istreambuf_iterator<char>(fb)), {});
+  EXPECT_GT(ta.size(), 100u);
+  EXPECT_EQ(ta, tb);
+  // Header and one row per scan, invalid rows with empty fields.
+  std::stringstream lines(ta);
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, "stamp,valid,s,y,theta,curvature,confidence");
+  int rows = 0;
+  while (std::getline(lines, line)) {
+    ++rows;
+    const std::string valid = line.substr(line.find(',') + 1, 1);
+    if (valid == "0") {
+      EXPECT_NE(line.find(",0,,,,"), std::string::npos) << line;
+    }
+  }
+  EXPECT_EQ(static_cast<std::size_t>(rows),
+            static_cast<std::size_t>(std::distance(fs::directory_iterator(d / "scans"), fs::directory_iterator{})));
+  fs::remove_all(dir);
+}
+
+TEST(Cli, Scan2EdgeRejectsABrokenDatasetClearly) {
+  const fs::path dir = temp_dir("s2e_bad");
+  fs::create_directories(dir / "scans");
+  std::ofstream(dir / "meta.yaml") << "format: edgetrack-dataset-1\nsensor: 2d\n";
+  const Result r = run("scan2edge " + dir.string() + " --out " + (dir / "o.csv").string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.output, HasSubstr("meta.yaml"));
   fs::remove_all(dir);
 }

@@ -24,7 +24,7 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
   }
   perception::TrackerConfig c;
   if (root.IsNull()) return c;
-  r.check_keys(root, "", {"method", "accumulate", "roi_radius", "max_pose_jump", "line_threshold", "map", "ground",
+  r.check_keys(root, "", {"method", "accumulate", "roi_radius", "roi_extra_width", "clear_range", "max_pose_jump", "line_threshold", "map", "ground",
                           "cluster", "model", "selection", "fit", "validity"});
   if (root["method"]) {
     try {
@@ -35,6 +35,8 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
   }
   r.boolean(root, "", "accumulate", c.accumulate);
   r.number(root, "", "roi_radius", c.roi_radius);
+  r.number(root, "", "roi_extra_width", c.roi_extra_width);
+  r.number(root, "", "clear_range", c.clear_range);
   r.number(root, "", "max_pose_jump", c.max_pose_jump);
   r.number(root, "", "line_threshold", c.line_threshold);
   if (const YAML::Node m = root["map"]) {
@@ -71,11 +73,12 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
     require(r, k, "cluster.tolerance", c.cluster.tolerance > 0.0, "must be > 0");
   }
   if (const YAML::Node m = root["model"]) {
-    r.check_keys(m, "model", {"trunk_max_extent", "segment_max_thickness_ratio", "radius_min", "radius_max", "circle_threshold", "line_threshold",
+    r.check_keys(m, "model", {"trunk_max_extent", "segment_max_thickness_ratio", "radius_min", "canopy_radius_max", "radius_max", "circle_threshold", "line_threshold",
                               "segment_sample"});
     r.number(m, "model", "trunk_max_extent", c.model.trunk_max_extent);
     r.number(m, "model", "segment_max_thickness_ratio", c.model.segment_max_thickness_ratio);
     r.number(m, "model", "radius_min", c.model.radius_min);
+    r.number(m, "model", "canopy_radius_max", c.model.canopy_radius_max);
     r.number(m, "model", "radius_max", c.model.radius_max);
     r.number(m, "model", "circle_threshold", c.model.circle_threshold);
     r.number(m, "model", "line_threshold", c.model.line_threshold);
@@ -84,8 +87,10 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
   }
   if (const YAML::Node s = root["selection"]) {
     r.check_keys(s, "selection", {"lateral_margin", "ahead", "behind", "gate", "gate_growth", "row_gap",
-                                  "seed_length", "chain_step", "chain_tolerance", "chain_tolerance_per_m"});
+                                  "merge_distance", "segment_max_angle", "seed_length", "chain_step", "chain_tolerance", "chain_tolerance_per_m"});
     r.number(s, "selection", "seed_length", c.selection.seed_length);
+    r.number(s, "selection", "merge_distance", c.selection.merge_distance);
+    r.number(s, "selection", "segment_max_angle", c.selection.segment_max_angle);
     r.number(s, "selection", "chain_step", c.selection.chain_step);
     r.number(s, "selection", "chain_tolerance", c.selection.chain_tolerance);
     r.number(s, "selection", "chain_tolerance_per_m", c.selection.chain_tolerance_per_m);
@@ -110,7 +115,8 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
     require(r, f, "fit.sample_step", c.fit.sample_step > 0.0, "must be > 0");
   }
   if (const YAML::Node v = root["validity"]) {
-    r.check_keys(v, "validity", {"min_points", "front_margin", "back_margin", "max_rms"});
+    r.check_keys(v, "validity", {"min_points", "front_margin", "back_margin", "max_rms", "outlier_min"});
+    r.number(v, "validity", "outlier_min", c.validity.outlier_min);
     r.integer(v, "validity", "min_points", c.validity.min_points);
     r.number(v, "validity", "front_margin", c.validity.front_margin);
     r.number(v, "validity", "back_margin", c.validity.back_margin);

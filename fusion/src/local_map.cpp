@@ -76,6 +76,28 @@ void LocalMap::insert(const std::vector<Eigen::Vector3f>& points, const Eigen::V
   if (++impl_->insertions % std::max(1, config_.forget_every) == 0) forget_far_from(origin);
 }
 
+void LocalMap::clear_along(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3d& origin,
+                           double range) {
+  if (!config_.ray_cast || !origin.allFinite() || !(range > 0.0)) return;
+  octomap::Pointcloud cloud;
+  cloud.reserve(points.size());
+  for (const Eigen::Vector3f& p : points) {
+    if (p.allFinite()) cloud.push_back(p.x(), p.y(), p.z());
+  }
+  const octomap::point3d o(static_cast<float>(origin.x()), static_cast<float>(origin.y()),
+                           static_cast<float>(origin.z()));
+  // With maxrange, OctoMap casts rays longer than it as free space only, up to
+  // maxrange: no endpoint is marked occupied. Shorter rays would mark their end
+  // occupied, so pull every point out beyond the range first.
+  for (auto& p : cloud) {
+    const octomap::point3d d = p - o;
+    const double n = d.norm();
+    if (n < 1e-6) continue;
+    p = o + d * static_cast<float>((range + 1.0) / n);
+  }
+  impl_->tree.insertPointCloud(cloud, o, range, false, true);
+}
+
 void LocalMap::forget_far_from(const Eigen::Vector3d& robot) {
   const double w2 = config_.window * config_.window;
   auto far = [&](double x, double y) {

@@ -1,15 +1,15 @@
 // The two baselines of the comparison: the paper's global quadratic (poly2)
 // and a single RANSAC line. Same output type as fit_edge_curve.
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/linear_least_squares_fitting_2.h>
+
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
 #include <string>
 #include <utility>
-
-#include <CGAL/Simple_cartesian.h>
-#include <CGAL/linear_least_squares_fitting_2.h>
-#include <Eigen/QR>
 
 #include "edgetrack/perception/edge_fit.hpp"
 
@@ -34,8 +34,10 @@ std::vector<Eigen::Vector2d> finite_points(const std::vector<Eigen::Vector2d>& p
 }
 
 void check_common(const EdgeFitConfig& c) {
-  if (!(c.sample_step > 0.0)) throw std::invalid_argument("EdgeFitConfig: bad sample_step (must be > 0)");
-  if (!(c.extrapolate >= 0.0)) throw std::invalid_argument("EdgeFitConfig: bad extrapolate (must be >= 0)");
+  if (!(c.sample_step > 0.0))
+    throw std::invalid_argument("EdgeFitConfig: bad sample_step (must be > 0)");
+  if (!(c.extrapolate >= 0.0))
+    throw std::invalid_argument("EdgeFitConfig: bad extrapolate (must be >= 0)");
 }
 
 }  // namespace
@@ -59,7 +61,9 @@ EdgeFit fit_poly2(const std::vector<Eigen::Vector2d>& points, const data::Pose2&
   }
   const double xmin = x.minCoeff(), xmax = x.maxCoeff();
   const double xs = std::max(1e-9, 0.5 * (xmax - xmin));
-  if (!(xmax - xmin > 2.0 * config.knot_spacing)) return invalid("degenerate: points span less than two knots in x");
+  if (!(xmax - xmin > 2.0 * config.knot_spacing)) {
+    return invalid("degenerate: points span less than two knots in x");
+  }
   Eigen::MatrixXd a(n, 3);
   for (Eigen::Index i = 0; i < n; ++i) {
     const double t = x(i) / xs;
@@ -82,7 +86,9 @@ EdgeFit fit_poly2(const std::vector<Eigen::Vector2d>& points, const data::Pose2&
     h.push_back(robot.yaw + std::atan(slope));
     c.push_back(2.0 * c2 / (q * std::sqrt(q)));
     if (xi >= x1) break;
-    xi = std::min(x1, xi + config.sample_step / std::sqrt(q));  // about sample_step of arc
+    // About sample_step of arc; at most 20000 samples where the parabola is
+    // nearly perpendicular to the robot (a bad fit, but a bounded one).
+    xi = std::min(x1, xi + std::max(config.sample_step / std::sqrt(q), (x1 - x0) / 20000.0));
   }
   EdgeFit out;
   out.curve = data::Path2::from_samples(p, h, c);
@@ -96,7 +102,8 @@ EdgeFit fit_poly2(const std::vector<Eigen::Vector2d>& points, const data::Pose2&
   out.points_used = pts.size();
   auto s_at = [&](double xi) {
     const double yi = c0 + c1 * xi + c2 * xi * xi;
-    return out.curve.project({robot.x + cy * xi - sy * yi, robot.y + sy * xi + cy * yi, robot.yaw}).state.s;
+    return out.curve.project({robot.x + cy * xi - sy * yi, robot.y + sy * xi + cy * yi, robot.yaw})
+        .state.s;
   };
   out.first_s = s_at(xmin);
   out.last_s = s_at(xmax);
@@ -106,10 +113,12 @@ EdgeFit fit_poly2(const std::vector<Eigen::Vector2d>& points, const data::Pose2&
 EdgeFit fit_line(const std::vector<Eigen::Vector2d>& points, const data::Pose2& robot,
                  double inlier_threshold, const EdgeFitConfig& config) {
   check_common(config);
-  if (!(inlier_threshold > 0.0)) throw std::invalid_argument("fit_line: inlier_threshold must be > 0");
+  if (!(inlier_threshold > 0.0))
+    throw std::invalid_argument("fit_line: inlier_threshold must be > 0");
   const std::vector<Eigen::Vector2d> pts = finite_points(points);
   const std::size_t n = pts.size();
-  if (static_cast<int>(n) < std::max(2, config.min_points)) return invalid("too few points for a line");
+  if (static_cast<int>(n) < std::max(2, config.min_points))
+    return invalid("too few points for a line");
   // RANSAC (Fischler & Bolles 1981) scored MSAC-style (Torr & Zisserman
   // 2000): inliers count, ties broken by the truncated squared error. Every
   // pair when there are few (deterministic and exhaustive), else 400 pairs
@@ -155,10 +164,12 @@ EdgeFit fit_line(const std::vector<Eigen::Vector2d>& points, const data::Pose2& 
   }
   Kernel::Line_2 line;
   Kernel::Point_2 centroid;
-  CGAL::linear_least_squares_fitting_2(in.begin(), in.end(), line, centroid, CGAL::Dimension_tag<0>());
+  CGAL::linear_least_squares_fitting_2(in.begin(), in.end(), line, centroid,
+                                       CGAL::Dimension_tag<0>());
   Eigen::Vector2d dir(line.to_vector().x(), line.to_vector().y());
   const Eigen::Vector2d ctr(centroid.x(), centroid.y());
-  if (!dir.allFinite() || dir.norm() < 1e-12 || !ctr.allFinite()) return invalid("degenerate line fit");
+  if (!dir.allFinite() || dir.norm() < 1e-12 || !ctr.allFinite())
+    return invalid("degenerate line fit");
   dir.normalize();
   if (dir.dot(Eigen::Vector2d(std::cos(robot.yaw), std::sin(robot.yaw))) < 0.0) dir = -dir;
   double tmin = (Eigen::Vector2d(robot.x, robot.y) - ctr).dot(dir), tmax = tmin;

@@ -6,11 +6,9 @@
 #include <string>
 #include <utility>
 
-#include <Eigen/Eigenvalues>
-#include <Eigen/QR>
-
 #include "edgetrack/perception/edge_fit.hpp"
 #include "ordering.hpp"
+#include "reference_arc.hpp"
 #include "sampling.hpp"
 #include "smoothing_spline.hpp"
 
@@ -30,8 +28,9 @@ void require(bool ok, const char* field) {
 void check(const EdgeFitConfig& c) {
   require(c.noise_sigma > 0.0 && std::isfinite(c.noise_sigma), "noise_sigma (must be > 0)");
   require(std::isfinite(c.smoothing), "smoothing (must be finite)");
-  require(c.min_bandwidth > 0.0 && c.max_bandwidth >= c.min_bandwidth && std::isfinite(c.max_bandwidth),
-          "min_bandwidth/max_bandwidth (need 0 < min <= max)");
+  require(
+      c.min_bandwidth > 0.0 && c.max_bandwidth >= c.min_bandwidth && std::isfinite(c.max_bandwidth),
+      "min_bandwidth/max_bandwidth (need 0 < min <= max)");
   require(c.knot_spacing > 0.0 && std::isfinite(c.knot_spacing), "knot_spacing (must be > 0)");
   require(c.sample_step > 0.0 && std::isfinite(c.sample_step), "sample_step (must be > 0)");
   require(c.max_gap > 0.0, "max_gap (must be > 0)");
@@ -55,68 +54,10 @@ double median(std::vector<double> v) {
   return *mid;
 }
 
-// The reference arc: the algebraic least-squares circle of the inliers (Kasa
-// 1976, on centred and scaled coordinates), or their least-squares line
-// when the circle is degenerate or flatter than 1e-4 1/m. The arc keeps its
-// exact geometry: it is anchored at the foot of the current curve's middle
-// point and oriented by its heading, so an anchoring error is only a
-// shift along the arc (a reparametrisation that the foot-point update
-// absorbs), never a rotation of the geometry. Only the correction to it is
-// penalised.
-detail::BaseArc reference_arc(const detail::CubicSpline2& spline, double ua, double ub,
-                              const std::vector<Eigen::Vector2d>& pts) {
-  detail::BaseArc base;
-  const double um = 0.5 * (ua + ub);
-  Eigen::Vector2d m, d;
-  spline.eval(um, &m, &d);
-  if (!(d.norm() > 1e-9) || !m.allFinite()) return base;
-  const std::size_t n = pts.size();
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (const auto& q : pts) mean += q;
-  mean /= static_cast<double>(n);
-  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-  for (const auto& q : pts) cov += (q - mean) * (q - mean).transpose();
-  const double scale = std::sqrt(cov.trace() / static_cast<double>(n));
-  if (!(scale > 0.0)) return base;
-  // x^2 + y^2 + B x + C y + D = 0 in least squares.
-  Eigen::MatrixXd a(static_cast<Eigen::Index>(n), 3);
-  Eigen::VectorXd z(a.rows());
-  for (Eigen::Index i = 0; i < a.rows(); ++i) {
-    const Eigen::Vector2d q = (pts[static_cast<std::size_t>(i)] - mean) / scale;
-    a.row(i) << q.x(), q.y(), 1.0;
-    z(i) = -q.squaredNorm();
-  }
-  const Eigen::Vector3d k = a.colPivHouseholderQr().solve(z);
-  const double r2 = 0.25 * (k(0) * k(0) + k(1) * k(1)) - k(2);
-  const double radius = scale * std::sqrt(std::max(r2, 0.0));
-  base.u_ref = um;
-  if (k.allFinite() && r2 > 0.0 && radius < 1e4) {
-    const Eigen::Vector2d centre = mean - 0.5 * scale * Eigen::Vector2d(k(0), k(1));
-    const Eigen::Vector2d radial = (m - centre).normalized();
-    base.p = centre + radius * radial;
-    Eigen::Vector2d t(-radial.y(), radial.x());  // counter-clockwise tangent: centre on the left
-    base.curvature = 1.0 / radius;
-    if (t.dot(d) < 0.0) {
-      t = -t;
-      base.curvature = -base.curvature;
-    }
-    base.heading = std::atan2(t.y(), t.x());
-  } else {
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
-    Eigen::Vector2d dir = eig.eigenvectors().col(1);
-    if (dir.dot(d) < 0.0) dir = -dir;
-    base.p = mean + (m - mean).dot(dir) * dir;
-    base.heading = std::atan2(dir.y(), dir.x());
-    base.curvature = 0.0;
-  }
-  base.active = base.p.allFinite() && std::isfinite(base.heading);
-  return base;
-}
-
 }  // namespace
 
-EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& travel_direction,
-                       const EdgeFitConfig& config) {
+EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points,
+                       const Eigen::Vector2d& travel_direction, const EdgeFitConfig& config) {
   check(config);
   if (!travel_direction.allFinite() || travel_direction.norm() < 1e-12) {
     return invalid("travel direction is zero or not finite");
@@ -134,26 +75,30 @@ EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points, const Eigen::
 
   // 1. Order: grid nodes of half a knot spacing (denser gains nothing: the
   //    spline cannot resolve it), MST longest path, first piece along travel.
-  const detail::Ordering ord =
-      detail::order_points(pts, travel, 0.5 * config.knot_spacing, config.max_gap, config.min_points);
+  const detail::Ordering ord = detail::order_points(pts, travel, 0.5 * config.knot_spacing,
+                                                    config.max_gap, config.min_points);
   if (!ord.ok) return invalid(ord.reason);
   const double sigma = config.noise_sigma;
-  const double lambda_of = 6.0;  // penalty order 3: lambda = density * h^(2*3)
-  auto lambda_for = [&](double h, double density) { return density * std::pow(h, lambda_of); };
+  // Equivalent-kernel half-width h <-> penalty: lambda = density * h^(2q),
+  // q = 3 the penalty order (Silverman 1984, "Spline smoothing: the
+  // equivalent variable kernel method", Ann. Statist. 12).
+  auto lambda_for = [](double h, double density) { return density * std::pow(h, 6.0); };
 
   // 2. Initial curve through the path nodes (weighted by their point count),
   //    stiff (h = 8 m) and robust: Tukey-biweight IRLS (Beaton & Tukey 1974).
   //    The MST path may detour through a few far-row points when their
   //    spacing is like the row's; a stiff robust fit does not follow them.
   const double path_len = ord.node_u.back();
-  if (!(path_len > 2.0 * config.knot_spacing)) return invalid("degenerate: points span less than two knots");
+  if (!(path_len > 2.0 * config.knot_spacing))
+    return invalid("degenerate: points span less than two knots");
   double wsum = 0.0;
   for (double w : ord.node_w) wsum += w;
   const double node_density = wsum / path_len;
   std::vector<double> node_w = ord.node_w;
   detail::SplineSolve fit;
   for (int it = 0; it < 4; ++it) {
-    fit = detail::fit_smoothing_spline(ord.node_u, ord.nodes, node_w, 0.0, path_len, config.knot_spacing,
+    fit = detail::fit_smoothing_spline(ord.node_u, ord.nodes, node_w, 0.0, path_len,
+                                       config.knot_spacing,
                                        lambda_for(kInitialBandwidth, node_density), 0.0, -1.0);
     if (fit.spline.empty()) return invalid("degenerate: initial spline is singular");
     std::vector<double> res(ord.nodes.size());
@@ -221,21 +166,24 @@ EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points, const Eigen::
       ub = std::max(ub, u_est[i]);
     }
     if (static_cast<int>(u_in.size()) < config.min_points) {
-      return invalid("too few inliers: " + std::to_string(u_in.size()) + " within the outlier gate");
+      return invalid("too few inliers: " + std::to_string(u_in.size()) +
+                     " within the outlier gate");
     }
-    if (!(ub - ua > 2.0 * config.knot_spacing)) return invalid("degenerate: inliers span less than two knots");
+    if (!(ub - ua > 2.0 * config.knot_spacing))
+      return invalid("degenerate: inliers span less than two knots");
     // Parameters on the reference arc: residuals to it are then normal to
     // it, so the penalty shrinks only the (small) normal correction and not
     // a tangential reparametrisation (which would bend the geometry). Kept
     // only if the arc explains the points (RMS distance within
     // kBaseFit * max(sigma, 5 cm): an arc, not an S-curve or a corner, where
     // it would only distort the parametrisation) and keeps their order.
-    const detail::BaseArc base = reference_arc(fit.spline, ua, ub, p_in);
+    const detail::BaseArc base = detail::reference_arc(fit.spline, ua, ub, p_in);
     bool use_base = base.active;
     if (use_base) {
       double ss = 0.0;
       for (const auto& q : p_in) ss += std::pow(base.distance(q), 2);
-      use_base = std::sqrt(ss / static_cast<double>(p_in.size())) <= kBaseFit * std::max(sigma, 0.05);
+      use_base =
+          std::sqrt(ss / static_cast<double>(p_in.size())) <= kBaseFit * std::max(sigma, 0.05);
     }
     std::vector<double> u_base;
     if (use_base) {
@@ -265,7 +213,8 @@ EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points, const Eigen::
       }
     }
     const double density = static_cast<double>(u_in.size()) / (ub - ua);
-    const double lo = config.smoothing >= 0.0 ? std::max(config.smoothing, 1e-12) : lambda_for(floor_h, density);
+    const double lo =
+        config.smoothing >= 0.0 ? std::max(config.smoothing, 1e-12) : lambda_for(floor_h, density);
     const double hi = std::max(lo, lambda_for(config.max_bandwidth, density));
     // Reinsch (1967): the smoothest curve whose residual sum is the one the
     // noise alone would give, N sigma^2 (foot-point residuals are normal
@@ -275,8 +224,9 @@ EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points, const Eigen::
     const double target = config.smoothing >= 0.0 || !at_floor
                               ? -1.0
                               : static_cast<double>(u_in.size()) * sigma * sigma;
-    detail::SplineSolve next = detail::fit_smoothing_spline(u_in, p_in, w_in, ua, ub, config.knot_spacing, lo,
-                                                            hi, target, use_base ? base : detail::BaseArc{});
+    detail::SplineSolve next =
+        detail::fit_smoothing_spline(u_in, p_in, w_in, ua, ub, config.knot_spacing, lo, hi, target,
+                                     use_base ? base : detail::BaseArc{});
     if (next.spline.empty()) return invalid("degenerate: spline system is singular");
     fit = std::move(next);
     fitted_at_floor = at_floor;
@@ -305,7 +255,8 @@ EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points, const Eigen::
   out.points_used = used;
   out.rms_residual = std::sqrt(ss / static_cast<double>(used));
   out.lambda = fit.lambda;
-  out.first_s = static_cast<double>(head) * (head > 0 ? config.extrapolate / static_cast<double>(head) : 0.0);
+  out.first_s =
+      static_cast<double>(head) * (head > 0 ? config.extrapolate / static_cast<double>(head) : 0.0);
   out.last_s = out.curve.length() - (head > 0 ? config.extrapolate : 0.0);
   return out;
 }

@@ -1,15 +1,15 @@
 // Point ordering by the longest path of a Euclidean MST over grid nodes.
 #include "ordering.hpp"
 
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/linear_least_squares_fitting_2.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numeric>
 #include <utility>
-
-#include <CGAL/Simple_cartesian.h>
-#include <CGAL/linear_least_squares_fitting_2.h>
 
 namespace edgetrack::perception::detail {
 namespace {
@@ -116,7 +116,8 @@ void prune_end(std::vector<int>* path, const std::vector<Node>& nodes, double mi
     if (pts.size() < 2) return;
     Kernel::Line_2 line;
     Kernel::Point_2 centroid;
-    CGAL::linear_least_squares_fitting_2(pts.begin(), pts.end(), line, centroid, CGAL::Dimension_tag<0>());
+    CGAL::linear_least_squares_fitting_2(pts.begin(), pts.end(), line, centroid,
+                                         CGAL::Dimension_tag<0>());
     const Kernel::Vector_2 d = line.to_vector();
     const Eigen::Vector2d dir = Eigen::Vector2d(d.x(), d.y()).normalized();
     if (!dir.allFinite()) return;
@@ -196,13 +197,28 @@ Ordering order_points(const std::vector<Eigen::Vector2d>& points, const Eigen::V
     out.reason = "degenerate: the points span a single cell";
     return out;
   }
-  // Orient along travel: the end-to-end chord, or for a U-shaped set whose
-  // ends nearly meet, the first hop.
+  // Orient along travel by the end tangent (chord over the first/last ~1 m
+  // of the path) that is most nearly parallel to travel: the robot is near
+  // one end of what it sees, where the edge runs along its heading. The
+  // end-to-end chord, or the sum of both ends, flips a row that bends by
+  // more than 180 degrees (R = 10 m over 40 m). A U-turn seen from its middle
+  // stays ambiguous.
   {
-    const Eigen::Vector2d chord = nodes[path.back()].centre - nodes[path.front()].centre;
-    const Eigen::Vector2d first = nodes[path[1]].centre - nodes[path[0]].centre;
-    const Eigen::Vector2d dir = chord.norm() > 2.0 * cell ? chord : first;
-    if (dir.dot(travel) < 0.0) std::reverse(path.begin(), path.end());
+    auto end_tangent = [&](bool at_start) {
+      const std::size_t n = path.size();
+      const Eigen::Vector2d e0 = nodes[path[at_start ? 0 : n - 1]].centre;
+      Eigen::Vector2d e1 = e0;
+      for (std::size_t k = 1; k < n; ++k) {
+        e1 = nodes[path[at_start ? k : n - 1 - k]].centre;
+        if ((e1 - e0).norm() >= 1.0) break;
+      }
+      const Eigen::Vector2d d = at_start ? Eigen::Vector2d(e1 - e0) : Eigen::Vector2d(e0 - e1);
+      return d.norm() > 0.0 ? Eigen::Vector2d(d.normalized()) : Eigen::Vector2d::Zero();
+    };
+    const double a0 = end_tangent(true).dot(travel), a1 = end_tangent(false).dot(travel);
+    if ((std::abs(a0) >= std::abs(a1) ? a0 : a1) < 0.0) {
+      std::reverse(path.begin(), path.end());
+    }
   }
   const double min_hop = 2.0 * cell;
   prune_end(&path, nodes, min_hop);
@@ -215,7 +231,8 @@ Ordering order_points(const std::vector<Eigen::Vector2d>& points, const Eigen::V
     on_path[path[k]] = static_cast<int>(k);
     out.nodes.push_back(nodes[path[k]].centre);
     out.node_w.push_back(nodes[path[k]].count);
-    out.node_u.push_back(k == 0 ? 0.0 : out.node_u.back() + (out.nodes[k] - out.nodes[k - 1]).norm());
+    out.node_u.push_back(k == 0 ? 0.0
+                                : out.node_u.back() + (out.nodes[k] - out.nodes[k - 1]).norm());
   }
   // Initial parameter of every point: its node's chord parameter (off-path
   // nodes: the closest path segment) plus its offset along that segment.

@@ -2,10 +2,9 @@
 // Orders unorganised edge points along the edge: grid nodes, Euclidean
 // minimum spanning tree, its longest path (Lee 2000, "Curve reconstruction
 // from unorganized points", CAGD 17). Private to perception/.
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace edgetrack::perception::detail {
 

@@ -11,7 +11,8 @@ namespace {
 // curvature c (the line when c ~ 0).
 Eigen::Vector2d on_circle(const Eigen::Vector2d& p, double h, double c, double t) {
   if (std::abs(c * t) < 1e-9) return p + t * Eigen::Vector2d(std::cos(h), std::sin(h));
-  return p + Eigen::Vector2d(std::sin(h + c * t) - std::sin(h), std::cos(h) - std::cos(h + c * t)) / c;
+  return p +
+         Eigen::Vector2d(std::sin(h + c * t) - std::sin(h), std::cos(h) - std::cos(h + c * t)) / c;
 }
 
 }  // namespace
@@ -54,7 +55,8 @@ Samples sample_arc_length(const CubicSpline2& spline, double ua, double ub, doub
     const double v = dd1.norm();
     out.points.push_back(r);
     out.headings.push_back(std::atan2(dd1.y(), dd1.x()));
-    out.curvatures.push_back(v > 1e-12 ? (dd1.x() * dd2.y() - dd1.y() * dd2.x()) / (v * v * v) : 0.0);
+    out.curvatures.push_back(v > 1e-12 ? (dd1.x() * dd2.y() - dd1.y() * dd2.x()) / (v * v * v)
+                                       : 0.0);
   }
   return out;
 }

@@ -1,9 +1,8 @@
 #pragma once
 // Arc-length sampling of a fitted spline with analytic heading and curvature,
 // and constant-curvature extension of the ends. Private to perception/.
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "smoothing_spline.hpp"
 

@@ -69,49 +69,14 @@ void band_solve(const Eigen::Matrix<double, kBand + 1, Eigen::Dynamic>& l, Eigen
 
 }  // namespace
 
-void BaseArc::eval(double u, Eigen::Vector2d* r, Eigen::Vector2d* d1, Eigen::Vector2d* d2) const {
-  if (!active) {
-    if (r) r->setZero();
-    if (d1) d1->setZero();
-    if (d2) d2->setZero();
-    return;
-  }
-  const double t = u - u_ref;
-  const double h = heading + curvature * t;
-  const Eigen::Vector2d tangent(std::cos(h), std::sin(h));
-  if (r) {
-    if (std::abs(curvature * t) < 1e-9) {
-      *r = p + t * Eigen::Vector2d(std::cos(heading), std::sin(heading));
-    } else {
-      *r = p + Eigen::Vector2d(std::sin(h) - std::sin(heading), std::cos(heading) - std::cos(h)) / curvature;
-    }
-  }
-  if (d1) *d1 = tangent;
-  if (d2) *d2 = curvature * Eigen::Vector2d(-tangent.y(), tangent.x());
-}
-
-double BaseArc::param(const Eigen::Vector2d& q) const {
-  const Eigen::Vector2d t(std::cos(heading), std::sin(heading));
-  if (std::abs(curvature) < 1e-9) return u_ref + (q - p).dot(t);
-  const Eigen::Vector2d centre = p + Eigen::Vector2d(-t.y(), t.x()) / curvature;
-  const Eigen::Vector2d a = p - centre, b = q - centre;
-  return u_ref + std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b)) / curvature;
-}
-
-double BaseArc::distance(const Eigen::Vector2d& q) const {
-  const Eigen::Vector2d t(std::cos(heading), std::sin(heading));
-  const Eigen::Vector2d n(-t.y(), t.x());
-  if (std::abs(curvature) < 1e-9) return std::abs((q - p).dot(n));
-  return std::abs((q - (p + n / curvature)).norm() - 1.0 / std::abs(curvature));
-}
-
 CubicSpline2::CubicSpline2(double u0, double u1, Eigen::Matrix2Xd coefficients)
     : u0_(u0), u1_(u1), c_(std::move(coefficients)) {
   intervals_ = std::max(1, static_cast<int>(c_.cols()) - 3);
   h_ = (u1_ - u0_) / intervals_;
 }
 
-void CubicSpline2::eval(double u, Eigen::Vector2d* r, Eigen::Vector2d* d1, Eigen::Vector2d* d2) const {
+void CubicSpline2::eval(double u, Eigen::Vector2d* r, Eigen::Vector2d* d1,
+                        Eigen::Vector2d* d2) const {
   const double x = (std::clamp(u, u0_, u1_) - u0_) / h_;
   const int j = std::clamp(static_cast<int>(std::floor(x)), 0, intervals_ - 1);
   const double t = std::clamp(x - j, 0.0, 1.0);
@@ -145,7 +110,8 @@ double CubicSpline2::foot(const Eigen::Vector2d& q, double u_start) const {
   return u;
 }
 
-SplineSolve fit_smoothing_spline(const std::vector<double>& u, const std::vector<Eigen::Vector2d>& p,
+SplineSolve fit_smoothing_spline(const std::vector<double>& u,
+                                 const std::vector<Eigen::Vector2d>& p,
                                  const std::vector<double>& w, double u0, double u1,
                                  double knot_spacing, double lambda_min, double lambda_max,
                                  double target_rss, const BaseArc& base) {
@@ -206,13 +172,15 @@ SplineSolve fit_smoothing_spline(const std::vector<double>& u, const std::vector
   double lambda = lambda_min;
   if (!solve(lambda, &coef, &rss)) return out;
   if (target_rss > 0.0 && rss < target_rss) {
-    // RSS(lambda) increases monotonically with lambda (Reinsch 1967): bisect
-    // in log(lambda). Too rough even at lambda_min (a corner, or noise larger
-    // than configured): keep lambda_min. Smoother than the noise even at
-    // lambda_max (a straight row): keep lambda_max.
+    // RSS(lambda) increases monotonically with lambda (Reinsch 1967): find
+    // the root in log(lambda). Too rough even at lambda_min (a corner, or
+    // noise larger than configured): keep lambda_min. Smoother than the noise
+    // even at lambda_max (a straight row): keep lambda_max.
     Eigen::Matrix2Xd c_hi;
     double rss_hi = 0.0;
-    if (solve(lambda_max, &c_hi, &rss_hi) && rss_hi <= target_rss) {
+    if (!solve(lambda_max, &c_hi, &rss_hi) || !(rss_hi > 0.0)) {
+      // stiff system not solvable (or an exact fit): keep lambda_min
+    } else if (rss_hi <= target_rss) {
       lambda = lambda_max;
       coef = c_hi;
       rss = rss_hi;
@@ -222,7 +190,9 @@ SplineSolve fit_smoothing_spline(const std::vector<double>& u, const std::vector
       // linear in t = log lambda: 3-6 solves to 2 % in RSS instead of ~18
       // bisection steps.
       double ta = std::log(lambda), tb = std::log(lambda_max);
-      double ga = std::log(rss / target_rss), gb = std::log(rss_hi / target_rss);
+      // (an exact fit at lambda_min counts as 1e-12 of the target, not log 0)
+      double ga = std::log(std::max(rss, 1e-12 * target_rss) / target_rss);
+      double gb = std::log(rss_hi / target_rss);
       int side = 0;
       for (int it = 0; it < 12; ++it) {
         const double t = (ta * gb - tb * ga) / (gb - ga);
@@ -230,7 +200,7 @@ SplineSolve fit_smoothing_spline(const std::vector<double>& u, const std::vector
         double rss_mid = 0.0;
         if (!solve(std::exp(t), &c_mid, &rss_mid)) break;
         const double g = std::log(rss_mid / target_rss);
-        if (g <= 0.0) {  // still within the noise: keep as the current answer
+        if (g <= 0.0 || std::abs(g) < 0.02) {  // within the noise (or 2 % of it): the answer so far
           lambda = std::exp(t);
           coef = std::move(c_mid);
           rss = rss_mid;
@@ -254,7 +224,8 @@ SplineSolve fit_smoothing_spline(const std::vector<double>& u, const std::vector
     // f on the knot grid u0 + k h, k = -2 .. m: coefficient i is centred on
     // k = i - 1 and uses its two neighbours.
     std::vector<Eigen::Vector2d> f(static_cast<std::size_t>(m) + 3);
-    for (int g = -2; g <= m; ++g) base.eval(u0 + g * h, &f[static_cast<std::size_t>(g + 2)], nullptr, nullptr);
+    for (int g = -2; g <= m; ++g)
+      base.eval(u0 + g * h, &f[static_cast<std::size_t>(g + 2)], nullptr, nullptr);
     for (int i = 0; i < m; ++i) {
       const std::size_t c = static_cast<std::size_t>(i + 1);  // index of k = i - 1
       coef.col(i) += (8.0 * f[c] - f[c - 1] - f[c + 1]) / 6.0;

@@ -2,9 +2,8 @@
 // Parametric penalised cubic smoothing spline r(u) = (x(u), y(u)) on uniform
 // knots, with the stiffness chosen from the noise level (Reinsch 1967).
 // Private to perception/ (not installed).
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 namespace edgetrack::perception::detail {
 
@@ -77,7 +76,8 @@ struct SplineSolve {
 // "A Practical Guide to Splines", ch. XII; exact for cubics, O(h^4): 1e-7 m
 // for R = 20 m at h = 0.5 m), so evaluation needs no trigonometry.
 // Returns an empty spline when the system is singular (too few distinct u).
-SplineSolve fit_smoothing_spline(const std::vector<double>& u, const std::vector<Eigen::Vector2d>& p,
+SplineSolve fit_smoothing_spline(const std::vector<double>& u,
+                                 const std::vector<Eigen::Vector2d>& p,
                                  const std::vector<double>& w, double u0, double u1,
                                  double knot_spacing, double lambda_min, double lambda_max,
                                  double target_rss, const BaseArc& base = {});

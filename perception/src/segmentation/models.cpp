@@ -28,7 +28,7 @@ bool ransac(const std::vector<Eigen::Vector2d>& pts, int model, double threshold
   seg.setModelType(model);
   seg.setMethodType(pcl::SAC_RANSAC);
   seg.setDistanceThreshold(threshold);
-  seg.setMaxIterations(200);
+  seg.setMaxIterations(60);  // small clusters: consensus comes early
   if (model == pcl::SACMODEL_CIRCLE2D) seg.setRadiusLimits(rmin, rmax);
   seg.setInputCloud(to_cloud(pts));
   seg.segment(inliers, coefficients);
@@ -99,8 +99,10 @@ StructureModel fit_structure(const std::vector<Eigen::Vector2d>& cluster, const 
       m.radius = c.values[2];
       m.circle_fitted = true;
     } else if (Eigen::Vector2d kc; cluster.size() >= 5 && kasa_circle(cluster, kc, m.radius) &&
-                                   m.radius <= 2.0 * config.radius_max && behind(kc) &&
-                                   (kc - mean).norm() <= config.radius_max) {
+                                   m.radius <= config.canopy_radius_max && behind(kc) &&
+                                   (kc - mean).norm() <= m.radius + 0.05) {
+      // The near arc of a canopy grazed by the scan plane: its centre is the
+      // trunk's (a canopy is centred on its trunk).
       m.centre = kc;
     } else {
       // Few points: the centroid pushed away from the sensor by the mean

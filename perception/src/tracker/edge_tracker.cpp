@@ -4,13 +4,36 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <unordered_map>
+#include <unordered_set>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 namespace edgetrack::perception {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+std::int64_t cell_key(double x, double y, double inv) {
+  const auto ix = static_cast<std::int64_t>(std::floor(x * inv));
+  const auto iy = static_cast<std::int64_t>(std::floor(y * inv));
+  return (ix << 32) ^ (iy & 0xFFFFFFFF);
+}
+
+// One point per cell (the first): a dense 3D scan costs rays per cell, not
+// per point, and the raw points kept still are real measurements.
+void thin(std::vector<Eigen::Vector3f>& pts, double cell) {
+  std::unordered_set<std::int64_t> seen;
+  seen.reserve(pts.size());
+  const double inv = 1.0 / cell;
+  std::size_t kept = 0;
+  for (const auto& p : pts) {
+    const auto kz = static_cast<std::int64_t>(std::floor(p.z() * inv));
+    if (seen.insert(cell_key(p.x(), p.y(), inv) * 31 + kz).second) pts[kept++] = p;
+  }
+  pts.resize(kept);
+}
 
 double ms_since(Clock::time_point& t) {
   const auto now = Clock::now();
@@ -23,6 +46,8 @@ bool finite(const data::Pose3& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.roll) &&
          std::isfinite(p.pitch) && std::isfinite(p.yaw);
 }
+
+constexpr std::size_t kMaxModelPoints = 300;
 
 // Robot-frame coordinates (x forward, y left) of an odom point.
 Eigen::Vector2d to_robot(const Eigen::Vector2d& p, const data::Pose2& robot) {
@@ -71,65 +96,93 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<Eigen::Vector
                                                  double y_d) const {
   const SelectionConfig& c = config_.selection;
   const double sign = side == control::Side::Left ? 1.0 : -1.0;
-  std::vector<Eigen::Vector2d> out;
-  if (tracking_) {
-    // Continuity: only what lies near the previous Γ (extended past its end
-    // with a growing gate), so the far row or a passing object is not taken.
-    const Eigen::Vector2d end = last_curve_.point(last_curve_.length());
-    const double h = last_curve_.heading(last_curve_.length());
-    const Eigen::Vector2d t(std::cos(h), std::sin(h));
-    for (const auto& p : candidates) {
-      const Eigen::Vector2d r = to_robot(p, robot);
-      if (r.x() < -c.behind || r.x() > c.ahead || sign * r.y() <= 0.0) continue;
-      const auto proj = last_curve_.project({p.x(), p.y(), 0.0});
-      const double beyond = std::max(0.0, (p - end).dot(t));
-      if (std::abs(proj.state.y) <= c.gate + c.gate_growth * beyond) out.push_back(p);
-    }
-    if (static_cast<int>(out.size()) >= config_.validity.min_points) return out;
-    out.clear();
-  }
-  // (Re)acquisition. Seed: the nearest group of candidates on the side,
-  // laterally within |y_d| + margin, over a short stretch where even a curved
-  // row is nearly parallel to the robot. Then chain along the row, ahead and
-  // behind, each step predicted from the last two points, so a curved row is
-  // followed and the next row (>= row_gap further) is not taken.
   struct Cand {
     Eigen::Vector2d r;  // robot frame
     Eigen::Vector2d p;  // odom
+    double n = 1.0;     // merged candidates
   };
+  // Candidates on the side, in the searched stretch; two centres closer than
+  // merge_distance are one trunk split in two clusters.
   std::vector<Cand> all;
   for (const auto& p : candidates) {
     const Eigen::Vector2d r = to_robot(p, robot);
     if (r.x() < -c.behind || r.x() > c.ahead || sign * r.y() <= 0.0) continue;
-    all.push_back({r, p});
+    bool merged = false;
+    for (auto& k : all) {
+      if ((k.p - p).norm() < c.merge_distance) {
+        k.n += 1.0;
+        k.p += (p - k.p) / k.n;
+        k.r += (r - k.r) / k.n;
+        merged = true;
+        break;
+      }
+    }
+    if (!merged) all.push_back({r, p, 1.0});
   }
+
+  // Seed: the laterally nearest group of candidates near the robot (within
+  // seed_length along it), no farther than |y_d| (or the last |y|) + margin:
+  // the followed row, never the next one, which is row_gap or more further.
+  // Each scan seeds afresh, so one bad fit does not carry over.
+  std::vector<const Cand*> chain;
+  const double reach = std::max(std::abs(y_d), tracking_ ? std::abs(last_y_) : 0.0) + c.lateral_margin;
   std::vector<const Cand*> seeds;
   for (const auto& k : all) {
-    if (std::abs(k.r.x()) <= c.seed_length && sign * k.r.y() <= std::abs(y_d) + c.lateral_margin) seeds.push_back(&k);
+    if (std::abs(k.r.x()) <= c.seed_length && sign * k.r.y() <= reach) seeds.push_back(&k);
   }
   std::sort(seeds.begin(), seeds.end(),
             [&](const Cand* a, const Cand* b) { return sign * a->r.y() < sign * b->r.y(); });
-  std::vector<const Cand*> chain;
   for (std::size_t i = 0; i < seeds.size(); ++i) {
     if (i > 0 && sign * (seeds[i]->r.y() - seeds[i - 1]->r.y()) > c.row_gap) break;
     chain.push_back(seeds[i]);
   }
+  if (chain.empty() && tracking_) {
+    // A gap of missing trees around the robot: continue from the previous Γ
+    // (extended past its end with a growing gate).
+    const Eigen::Vector2d end = last_curve_.point(last_curve_.length());
+    const double h = last_curve_.heading(last_curve_.length());
+    const Eigen::Vector2d t(std::cos(h), std::sin(h));
+    for (const auto& k : all) {
+      const auto proj = last_curve_.project({k.p.x(), k.p.y(), 0.0});
+      const double beyond = std::max(0.0, (k.p - end).dot(t));
+      if (std::abs(proj.state.y) <= c.gate + c.gate_growth * beyond) chain.push_back(&k);
+    }
+  }
+  std::vector<Eigen::Vector2d> out;
   if (chain.empty()) return out;
+  // Then chain along the row, ahead and behind, each step predicted from the
+  // last two points: a curved row is followed, gaps of missing trees are
+  // bridged, and a previous Γ that went wrong cannot hide the trees ahead.
   std::sort(chain.begin(), chain.end(), [](const Cand* a, const Cand* b) { return a->r.x() < b->r.x(); });
+  auto taken = [&](const Cand* k) { return std::find(chain.begin(), chain.end(), k) != chain.end(); };
   auto grow = [&](bool forward) {
     for (;;) {
       const Cand* end_pt = forward ? chain.back() : chain.front();
+      // Direction: principal axis of the last few points at this end (two
+      // points alone turn a trunk centre's noise into a wrong heading).
       Eigen::Vector2d dir(forward ? 1.0 : -1.0, 0.0);
-      if (chain.size() >= 2) {
-        const Cand* prev = forward ? chain[chain.size() - 2] : chain[1];
-        if ((end_pt->r - prev->r).norm() > 0.3) dir = (end_pt->r - prev->r).normalized();
+      const std::size_t k = std::min<std::size_t>(chain.size(), 4);
+      if (k >= 2) {
+        Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+        for (std::size_t i = 0; i < k; ++i) mean += chain[forward ? chain.size() - 1 - i : i]->r;
+        mean /= static_cast<double>(k);
+        Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+        for (std::size_t i = 0; i < k; ++i) {
+          const Eigen::Vector2d d = chain[forward ? chain.size() - 1 - i : i]->r - mean;
+          cov += d * d.transpose();
+        }
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+        Eigen::Vector2d axis = eig.eigenvectors().col(1);
+        if (axis.dot(dir) < 0.0) axis = -axis;
+        // Trust it only when the points span some length along the row.
+        if (eig.eigenvalues()(1) > 0.5) dir = axis;
       }
       const Cand* best = nullptr;
       double best_cost = 1e9;
       for (const auto& k : all) {
         const Eigen::Vector2d d = k.r - end_pt->r;
         const double along = d.dot(dir);
-        if (along <= 0.2 || along > c.chain_step) continue;
+        if (along <= 0.2 || along > c.chain_step || taken(&k)) continue;
         const double off = std::abs(dir.x() * d.y() - dir.y() * d.x());
         if (off > c.chain_tolerance + c.chain_tolerance_per_m * along) continue;
         const double cost = along + 4.0 * off;
@@ -191,7 +244,27 @@ EdgeEstimate EdgeTracker::process(const ScanInput& in) {
   out.times.ground = ms_since(clock);
   const Eigen::Matrix3f r_ob = t_ob.linear().cast<float>();
   const Eigen::Vector3f o_ob = t_ob.translation().cast<float>();
-  for (auto& p : pts) p = r_ob * p + o_ob;
+  // Region of interest, applied before insertion (rays to what is never used
+  // cost the most): the stretch the selection searches, both sides, up to
+  // the followed structure and a margin beyond it.
+  const SelectionConfig& sel = config_.selection;
+  const double half_width = std::abs(in.y_d) + sel.lateral_margin + config_.roi_extra_width;
+  auto in_roi = [&](double x, double y) {
+    const Eigen::Vector2d r = to_robot({x, y}, robot);
+    return r.x() >= -sel.behind - 1.0 && r.x() <= sel.ahead + 1.0 && std::abs(r.y()) <= half_width;
+  };
+  std::vector<Eigen::Vector3f> outside;
+  std::size_t kept = 0;
+  for (auto& p : pts) {
+    p = r_ob * p + o_ob;
+    if (in_roi(p.x(), p.y())) {
+      pts[kept++] = p;
+    } else {
+      outside.push_back(p);
+    }
+  }
+  pts.resize(kept);
+  if (sensor_3d_) thin(pts, config_.map.resolution);
   const Eigen::Vector3d origin = t_ob * t_bs.translation();
 
   // Cluster on one point per voxel (cheap), fit models on the raw points of
@@ -201,18 +274,29 @@ EdgeEstimate EdgeTracker::process(const ScanInput& in) {
   const Eigen::Vector3d robot_xyz(base.x, base.y, base.z);
   if (config_.accumulate) {
     map_.insert(pts, origin);
+    map_.clear_along(outside, origin, config_.clear_range);
+    // Voxels of one vertical column become one point: clustering is 2D.
+    std::unordered_map<std::int64_t, std::size_t> column;
+    const double inv = 1.0 / config_.map.resolution;
+    std::vector<double> weight;
     for (const auto& v : map_.occupied_voxels(robot_xyz, config_.roi_radius)) {
-      xy.emplace_back(v.mean.x(), v.mean.y());
-      std::vector<Eigen::Vector2d> raw;
-      raw.reserve(v.raw.size());
+      if (!in_roi(v.mean.x(), v.mean.y())) continue;
+      const auto [it, fresh] = column.emplace(cell_key(v.mean.x(), v.mean.y(), inv), xy.size());
+      if (fresh) {
+        xy.emplace_back(v.mean.x(), v.mean.y());
+        members.emplace_back();
+        weight.push_back(1.0);
+      } else {
+        const std::size_t k = it->second;
+        weight[k] += 1.0;
+        xy[k] += (Eigen::Vector2d(v.mean.x(), v.mean.y()) - xy[k]) / weight[k];
+      }
+      auto& raw = members[it->second];
       for (const auto& p : v.raw) raw.emplace_back(p.x(), p.y());
-      members.push_back(std::move(raw));
     }
   } else {
-    const double r2 = config_.roi_radius * config_.roi_radius;
     for (const auto& p : pts) {
       const Eigen::Vector2d q(p.x(), p.y());
-      if ((q - Eigen::Vector2d(base.x, base.y)).squaredNorm() > r2) continue;
       xy.push_back(q);
       members.push_back({q});
     }
@@ -229,7 +313,22 @@ EdgeEstimate EdgeTracker::process(const ScanInput& in) {
       const auto& m = members[static_cast<std::size_t>(i)];
       cluster_pts.insert(cluster_pts.end(), m.begin(), m.end());
     }
+    // RANSAC cost grows with the points; a few hundred describe a trunk.
+    if (cluster_pts.size() > kMaxModelPoints) {
+      const double stride = static_cast<double>(cluster_pts.size()) / kMaxModelPoints;
+      for (std::size_t k = 0; k < kMaxModelPoints; ++k) {
+        cluster_pts[k] = cluster_pts[static_cast<std::size_t>(k * stride)];
+      }
+      cluster_pts.resize(kMaxModelPoints);
+    }
     const StructureModel m = fit_structure(cluster_pts, origin.head<2>(), config_.model);
+    if (m.kind == StructureModel::Kind::Segment) {
+      // A segment across the direction of travel (a branch reaching into the
+      // alley, the end face of a box) is not the edge to follow.
+      const Eigen::Vector2d d = (m.b - m.a).normalized();
+      const double across = std::abs(d.x() * std::sin(robot.yaw) - d.y() * std::cos(robot.yaw));
+      if (across > std::sin(config_.selection.segment_max_angle)) continue;
+    }
     candidates.insert(candidates.end(), m.edge_points.begin(), m.edge_points.end());
   }
   out.map_points = std::move(xy);
@@ -244,7 +343,28 @@ EdgeEstimate EdgeTracker::process(const ScanInput& in) {
     out.times.total = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     return out;
   }
-  const EdgeFit f = fit(out.edge_points, robot);
+  EdgeFit f = fit(out.edge_points, robot);
+  // Robust refit: points far off the first fit (a weed, a branch tip, the
+  // near face of a canopy) are dropped, by a MAD-scaled threshold.
+  for (int pass = 0; pass < 2 && f.valid; ++pass) {
+    std::vector<double> res;
+    res.reserve(out.edge_points.size());
+    for (const auto& p : out.edge_points) res.push_back(std::abs(f.curve.project({p.x(), p.y(), 0.0}).state.y));
+    std::vector<double> sorted = res;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+    const double mad = 1.4826 * sorted[sorted.size() / 2];
+    const double limit = std::max(config_.validity.outlier_min, 3.0 * mad);
+    std::vector<Eigen::Vector2d> inliers;
+    for (std::size_t k = 0; k < res.size(); ++k) {
+      if (res[k] <= limit) inliers.push_back(out.edge_points[k]);
+    }
+    if (inliers.size() == out.edge_points.size() ||
+        static_cast<int>(inliers.size()) < config_.validity.min_points) {
+      break;
+    }
+    out.edge_points = std::move(inliers);
+    f = fit(out.edge_points, robot);
+  }
   out.times.fit = ms_since(clock);
   if (!f.valid || f.rms_residual > config_.validity.max_rms) {
     tracking_ = false;
@@ -282,8 +402,9 @@ EdgeEstimate EdgeTracker::process(const ScanInput& in) {
     out.valid = true;
     out.state = proj.state;
     out.state.s = s_out_;
+    last_y_ = out.state.y;
     out.status = note + "ok";
-    const double n = static_cast<double>(out.edge_points.size());
+    const auto n = static_cast<double>(out.edge_points.size());
     const double spread = config_.fit.noise_sigma > 0 ? f.rms_residual / (3.0 * config_.fit.noise_sigma) : 0.0;
     out.confidence = std::min(1.0, n / 8.0) * std::exp(-spread * spread);
   }

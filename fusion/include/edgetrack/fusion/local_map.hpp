@@ -60,6 +60,13 @@ class LocalMap {
   // Non-finite points are ignored.
   void insert(const std::vector<Eigen::Vector3f>& points_odom, const Eigen::Vector3d& sensor_origin);
 
+  // Free space only: rays towards points outside the region of interest,
+  // cut at `range` (m) from the origin. They still clear what moved or went
+  // stale near the robot (e.g. between the trunks of the followed row),
+  // without paying for their full length or recording their far hits.
+  void clear_along(const std::vector<Eigen::Vector3f>& points_odom, const Eigen::Vector3d& sensor_origin,
+                   double range);
+
   // Forgets voxels farther than `window` from `robot` (horizontal distance).
   // Called by insert() every `forget_every` insertions with the last origin;
   // call it directly to force it.

@@ -3,11 +3,10 @@
 // plus the baselines the benchmark compares with. All three return the same
 // type so scan2edge runs them through one code path.
 // Method, stiffness rule and measured accuracy/speed: docs/edge_fit.md.
+#include <Eigen/Core>
 #include <cstddef>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "edgetrack/data/path.hpp"
 
@@ -21,15 +20,16 @@ struct EdgeFitConfig {
   // N * noise_sigma^2. Too small: the curve follows the noise (wiggly heading
   // and curvature); too large: arcs and corners are flattened (y and c bias).
   double noise_sigma = 0.03;
-  // Spline penalty lambda (m^2 per m^-4 of the squared third derivative);
-  // < 0: chosen by the rule above within the bandwidth bounds below.
-  // >= 0: used as is (one solve instead of ~20, no adaptation to the data).
+  // Spline penalty lambda (m^5: the weight of the integral of |r'''|^2 du
+  // against the sum of squared residuals); < 0: chosen by the rule above
+  // within the bandwidth bounds below. >= 0: used as is (one banded solve
+  // per round instead of 3-6, no adaptation to the data).
   double smoothing = -1.0;
   // m; bounds on the equivalent-kernel half-width h of the smoother (lambda =
   // density * h^6, Silverman 1984). min: the curve never bends on a scale
   // shorter than this (a 90-degree corner is rounded over about this length);
   // max: the stiff limit, where the fit tends to a parametric quadratic.
-  double min_bandwidth = 0.5;
+  double min_bandwidth = 1.0;
   double max_bandwidth = 40.0;
   // m between spline knots along the edge. Smaller: finer curvature
   // resolution; cost linear in the number of knots (banded solve).
@@ -74,8 +74,8 @@ struct EdgeFit {
 // count as missing). travel_direction: any non-zero vector.
 // Throws std::invalid_argument for a bad config (the message names the field);
 // returns valid = false with a reason for bad data, never a made-up curve.
-EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& travel_direction,
-                       const EdgeFitConfig& config = {});
+EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points,
+                       const Eigen::Vector2d& travel_direction, const EdgeFitConfig& config = {});
 
 // Baseline of the paper: one second-order polynomial y = a + b x + c x^2 in
 // the frame of `robot` (x forward), least squares, over the x range of the

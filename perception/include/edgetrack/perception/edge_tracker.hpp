@@ -26,7 +26,9 @@ struct SelectionConfig {
   double gate = 0.5;            // m around the previous Γ once tracking
   double gate_growth = 0.1;     // m of gate per m past the previous Γ's end
   double row_gap = 1.0;         // m: lateral gap that separates the near row from the next
-  double seed_length = 4.0;     // m ahead and behind where acquisition seeds the row
+  double merge_distance = 0.3;  // m: candidates closer than this are one structure
+  double segment_max_angle = 0.7;  // rad (40°): segments more across the travel direction are dropped
+  double seed_length = 5.0;     // m ahead and behind where each scan seeds the row
   double chain_step = 9.0;      // m: longest step when chaining along the row (gaps)
   double chain_tolerance = 0.35;       // m off the predicted line accepted per step...
   double chain_tolerance_per_m = 0.04; // ...plus this per metre of step (curvature)
@@ -37,6 +39,7 @@ struct ValidityConfig {
   double front_margin = 0.6;    // m the reference point may pass the last edge point
   double back_margin = 4.0;     // m it may be before the first one
   double max_rms = 0.25;        // m, residual above which the fit is rejected
+  double outlier_min = 0.12;    // m: edge points farther than max(this, 3 MAD) off the fit are dropped
 };
 
 // The edge fit as the tracker uses it: a row seen over a short stretch may
@@ -50,7 +53,14 @@ inline EdgeFitConfig default_fit() {
 struct TrackerConfig {
   Method method = Method::EdgeTrack;
   bool accumulate = true;       // false: scan by scan (odometry: false)
-  double roi_radius = 14.0;     // m around the robot taken from the map
+  // Region of interest: [-behind - 1, ahead + 1] m along the robot, and
+  // laterally |y_d| + lateral_margin + roi_extra_width on both sides. Points
+  // outside are neither inserted nor clustered (their cost is the largest).
+  double roi_extra_width = 1.0;  // m
+  double roi_radius = 25.0;      // m, a coarse bound for the map query
+  // Rays to points outside the ROI still clear free space up to this range
+  // (m): stale hits between the trunks of the followed row disappear.
+  double clear_range = 8.0;
   double max_pose_jump = 3.0;   // m between consecutive poses: above, the map is reset
   double line_threshold = 0.1;  // m, RANSAC line baseline
   fusion::LocalMapConfig map{};
@@ -111,6 +121,7 @@ class EdgeTracker {
   bool tracking_ = false;
   data::Path2 last_curve_;
   double s_out_ = 0.0;
+  double last_y_ = 0.0;
   Eigen::Vector2d last_xy_ = Eigen::Vector2d::Zero();
   bool has_s_ = false;
 };

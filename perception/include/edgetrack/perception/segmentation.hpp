@@ -49,6 +49,7 @@ struct ModelConfig {
   double segment_max_thickness_ratio = 0.2;  // ...if its width / length (std) is below this
   double radius_min = 0.02;         // m, RANSAC circle radius range
   double radius_max = 0.3;
+  double canopy_radius_max = 1.2;   // m, largest arc taken as a canopy around a trunk
   double circle_threshold = 0.02;   // m, circle inlier distance
   double line_threshold = 0.05;     // m, line inlier distance
   double segment_sample = 0.15;     // m between edge points along a segment
