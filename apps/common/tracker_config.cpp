@@ -103,7 +103,11 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
   }
   if (const YAML::Node f = root["fit"]) {
     r.check_keys(f, "fit", {"noise_sigma", "smoothing", "knot_spacing", "sample_step", "max_gap", "extrapolate",
-                            "min_points"});
+                            "min_points", "min_bandwidth", "max_bandwidth", "outlier_k", "outlier_min"});
+    r.number(f, "fit", "min_bandwidth", c.fit.min_bandwidth);
+    r.number(f, "fit", "max_bandwidth", c.fit.max_bandwidth);
+    r.number(f, "fit", "outlier_k", c.fit.outlier_k);
+    r.number(f, "fit", "outlier_min", c.fit.outlier_min);
     r.number(f, "fit", "noise_sigma", c.fit.noise_sigma);
     r.number(f, "fit", "smoothing", c.fit.smoothing);
     r.number(f, "fit", "knot_spacing", c.fit.knot_spacing);

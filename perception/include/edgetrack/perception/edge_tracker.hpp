@@ -43,10 +43,12 @@ struct ValidityConfig {
 };
 
 // The edge fit as the tracker uses it: a row seen over a short stretch may
-// have only 3 trunks.
+// have only 3 trunks, and trunk centres are good to a few centimetres.
 inline EdgeFitConfig default_fit() {
   EdgeFitConfig f;
   f.min_points = 3;
+  // A weed or a branch tip 15-30 cm beside the row must not bend Γ.
+  f.outlier_min = 0.12;
   return f;
 }
 
