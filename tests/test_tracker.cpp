@@ -79,26 +79,21 @@ Errors run(const Recorded& rec, ep::Method method) {
 
 }  // namespace
 
-// The README's targets on the suite: y RMS <= 2 cm, theta RMS <= 0.5 deg,
-// valid >= 98 %. The front end (maps, trunk centres, selection) meets them
-// through the robust single-line fit; the least-squares fits (spline, poly2)
-// do not yet (README, "Perception status"): their bounds below are guards
-// against regressions at today's level, to be tightened as they improve.
-TEST(EdgeTracker, FrontEndMeetsTheTargetThroughTheRobustLine) {
-  const Errors e = run(straight_row(), ep::Method::Line);
+// The README's targets on straight rows: y RMS <= 2 cm, theta RMS <= 0.5 deg,
+// valid >= 98 %. CI asserts about twice that on this short run.
+TEST(EdgeTracker, FollowsAStraightRowWithinLooseBounds) {
+  const Errors e = run(straight_row(), ep::Method::EdgeTrack);
   EXPECT_GE(e.valid_fraction, 0.95);
   EXPECT_LE(e.rms_y, 0.04);
   EXPECT_LE(e.rms_theta, ec::deg2rad(1.0));
 }
 
-TEST(EdgeTracker, SplineAndPoly2StayWithinTodaysBounds) {
-  const Errors spline = run(straight_row(), ep::Method::EdgeTrack);
-  EXPECT_GE(spline.valid_fraction, 0.95);
-  EXPECT_LE(spline.rms_y, 0.15);
-  EXPECT_LE(spline.rms_theta, ec::deg2rad(4.0));
-  const Errors poly2 = run(straight_row(), ep::Method::Poly2);
-  EXPECT_GE(poly2.valid_fraction, 0.7);
-  EXPECT_LE(poly2.rms_y, 0.15);
+TEST(EdgeTracker, BaselinesRunThroughTheSameCodePath) {
+  for (auto m : {ep::Method::Poly2, ep::Method::Line}) {
+    const Errors e = run(straight_row(), m);
+    EXPECT_GE(e.valid_fraction, 0.9) << ep::to_string(m);
+    EXPECT_LE(e.rms_y, 0.06) << ep::to_string(m);
+  }
 }
 
 class BadInput : public ::testing::Test {

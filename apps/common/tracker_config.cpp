@@ -119,7 +119,9 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
     require(r, f, "fit.sample_step", c.fit.sample_step > 0.0, "must be > 0");
   }
   if (const YAML::Node v = root["validity"]) {
-    r.check_keys(v, "validity", {"min_points", "front_margin", "back_margin", "max_rms", "outlier_min"});
+    r.check_keys(v, "validity", {"min_points", "front_margin", "back_margin", "max_rms", "outlier_min",
+                                 "consensus_threshold"});
+    r.number(v, "validity", "consensus_threshold", c.validity.consensus_threshold);
     r.number(v, "validity", "outlier_min", c.validity.outlier_min);
     r.integer(v, "validity", "min_points", c.validity.min_points);
     r.number(v, "validity", "front_margin", c.validity.front_margin);

@@ -56,6 +56,56 @@ Eigen::Vector2d to_robot(const Eigen::Vector2d& p, const data::Pose2& robot) {
   return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
 }
 
+// Robust gate before any least-squares fit: the largest set of edge points
+// within `threshold` of one quadratic y = a + b x + c x^2 in the robot frame
+// (|2c| <= max_curvature), found by trying every triple (few points: cheap
+// and deterministic). Weeds and branch tips beside the row, which a
+// least-squares curve would bend towards, fall outside. A quadratic, so that
+// a curved row keeps all its trunks.
+std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector2d>& pts, const data::Pose2& robot,
+                                                 double threshold, double max_curvature) {
+  const std::size_t n = pts.size();
+  if (n < 4 || n > 40) return pts;
+  std::vector<Eigen::Vector2d> r(n);
+  for (std::size_t i = 0; i < n; ++i) r[i] = to_robot(pts[i], robot);
+  std::size_t best_count = 0;
+  double best_cost = 1e18;
+  Eigen::Vector3d best_q = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      for (std::size_t k = j + 1; k < n; ++k) {
+        const double x0 = r[i].x(), x1 = r[j].x(), x2 = r[k].x();
+        if (std::min({std::abs(x0 - x1), std::abs(x1 - x2), std::abs(x0 - x2)}) < 0.5) continue;
+        Eigen::Matrix3d a;
+        a << 1, x0, x0 * x0, 1, x1, x1 * x1, 1, x2, x2 * x2;
+        const Eigen::Vector3d q = a.colPivHouseholderQr().solve(Eigen::Vector3d(r[i].y(), r[j].y(), r[k].y()));
+        if (!q.allFinite() || std::abs(2.0 * q(2)) > max_curvature) continue;
+        std::size_t count = 0;
+        double cost = 0.0;
+        for (const auto& p : r) {
+          const double e = std::abs(p.y() - (q(0) + q(1) * p.x() + q(2) * p.x() * p.x()));
+          if (e <= threshold) {
+            ++count;
+            cost += e;
+          }
+        }
+        if (count > best_count || (count == best_count && cost < best_cost)) {
+          best_count = count;
+          best_cost = cost;
+          best_q = q;
+        }
+      }
+    }
+  }
+  if (2 * best_count < n) return pts;  // no clear consensus: leave it to the fit
+  std::vector<Eigen::Vector2d> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = r[i].x();
+    if (std::abs(r[i].y() - (best_q(0) + best_q(1) * x + best_q(2) * x * x)) <= threshold) out.push_back(pts[i]);
+  }
+  return out;
+}
+
 }  // namespace
 
 const char* to_string(Method m) {
@@ -342,6 +392,10 @@ EdgeEstimate EdgeTracker::process(const ScanInput& in) {
     out.status = note + "no structure found on the " + control::to_string(in.side);
     out.times.total = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     return out;
+  }
+  if (config_.validity.consensus_threshold > 0.0) {
+    auto kept = quadratic_consensus(out.edge_points, robot, config_.validity.consensus_threshold, 0.1);
+    if (static_cast<int>(kept.size()) >= config_.validity.min_points) out.edge_points = std::move(kept);
   }
   EdgeFit f = fit(out.edge_points, robot);
   // Robust refit: points far off the first fit (a weed, a branch tip, the

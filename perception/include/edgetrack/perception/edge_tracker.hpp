@@ -40,6 +40,10 @@ struct ValidityConfig {
   double back_margin = 4.0;     // m it may be before the first one
   double max_rms = 0.25;        // m, residual above which the fit is rejected
   double outlier_min = 0.12;    // m: edge points farther than max(this, 3 MAD) off the fit are dropped
+  // m: edge points farther than this from the best quadratic through them
+  // (a consensus over all triples, |c| <= 0.1 1/m) are dropped before the
+  // fit; 0 disables. Cost ~ n^4 for n edge points (n <= 40).
+  double consensus_threshold = 0.10;
 };
 
 // The edge fit as the tracker uses it: a row seen over a short stretch may
