@@ -4,7 +4,8 @@ add_library(edgetrack_app_common STATIC
   common/robot_config.cpp
   common/birdseye.cpp
   common/tracker_config.cpp
-  common/accuracy.cpp)
+  common/accuracy.cpp
+  common/follow_loop.cpp)
 target_include_directories(edgetrack_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(edgetrack_app_common
   PUBLIC edgetrack::data edgetrack::perception edgetrack::dataset
@@ -17,9 +18,10 @@ add_executable(edgetrack
   cmd_robot_config.cpp
   cmd_generate.cpp
   cmd_view.cpp
-  cmd_scan2edge.cpp)
+  cmd_scan2edge.cpp
+  cmd_follow.cpp)
 target_link_libraries(edgetrack PRIVATE edgetrack_app_common CLI11::CLI11 spdlog::spdlog pcl_common)
 target_include_directories(edgetrack SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-target_link_libraries(edgetrack PRIVATE edgetrack::world edgetrack::dataset opencv_core opencv_imgproc opencv_videoio)
+target_link_libraries(edgetrack PRIVATE edgetrack::world edgetrack::dataset opencv_core opencv_imgproc opencv_videoio opencv_highgui opencv_imgcodecs)
 edgetrack_set_warnings(edgetrack)
 install(TARGETS edgetrack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -9,6 +9,7 @@ void register_generate(CLI::App& app);
 void register_view(CLI::App& app);
 void register_robot_config(CLI::App& app);
 void register_scan2edge(CLI::App& app);
+void register_follow(CLI::App& app);
 
 inline void register_commands(CLI::App& app) {
   register_control_sim(app);
@@ -16,6 +17,7 @@ inline void register_commands(CLI::App& app) {
   register_generate(app);
   register_view(app);
   register_scan2edge(app);
+  register_follow(app);
 }
 
 }  // namespace edgetrack::apps

@@ -22,7 +22,8 @@ edgetrack_add_library(world
   src/world/lidar.cpp
   src/world/odometry.cpp
   src/world/presets.cpp
-  src/world/sequence.cpp)
+  src/world/sequence.cpp
+  src/world/truth.cpp)
 target_link_libraries(edgetrack_world PUBLIC edgetrack::data)
 
 # edgetrack::dataset — the public dataset format (ARCHITECTURE.md): writer and

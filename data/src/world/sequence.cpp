@@ -5,6 +5,7 @@
 
 #include "edgetrack/control/laws.hpp"
 #include "edgetrack/data/scenario.hpp"
+#include "edgetrack/data/truth.hpp"
 
 namespace edgetrack::data {
 namespace {
@@ -19,25 +20,13 @@ struct SequenceGenerator::Impl {
   std::vector<double> stamps;  // s
   std::vector<double> u;       // m along `path` at each stamp
   std::optional<OdometrySim> odo;
-  std::vector<std::optional<double>> hints;  // per piece: last projected s
-  std::optional<double> route_hint;
+  std::optional<FrenetTruth> truth;  // route and edge projections (truth.hpp)
   std::size_t k = 0;
   Pose3 prev_truth;
 
   Pose3 truth_at(double ui) const {
     const Eigen::Vector2d p = path.point(ui);
-    const double yaw = control::wrap_angle(path.heading(ui));
-    Pose3 q;
-    q.x = p.x();
-    q.y = p.y();
-    q.z = world.ground.height(p.x(), p.y());
-    const Eigen::Vector2d g = world.ground.gradient(p.x(), p.y());
-    const double fwd = g.x() * std::cos(yaw) + g.y() * std::sin(yaw);    // dz per m ahead
-    const double left = -g.x() * std::sin(yaw) + g.y() * std::cos(yaw);  // dz per m to the left
-    q.pitch = -std::atan(fwd);  // REP-103: pitch > 0 is nose down
-    q.roll = std::atan(left);   // roll > 0: left side up
-    q.yaw = yaw;
-    return q;
+    return pose_on_ground(world.ground, {p.x(), p.y(), path.heading(ui)});
   }
 };
 
@@ -73,7 +62,7 @@ SequenceGenerator::SequenceGenerator(const Scenario& sc) : impl_(std::make_uniqu
     m.u.push_back(ui);
     ui += (mid - amp * std::cos(kTwoPi * (t + 0.5 * dt) / dr.speed_period)) * dt;
   }
-  m.hints.assign(m.world.pieces.size(), std::nullopt);
+  m.truth.emplace(m.world);
   m.odo.emplace(sc.odometry, m.truth_at(0.0), sc.seed * 7919U + 17U);
 }
 
@@ -104,19 +93,9 @@ Frame SequenceGenerator::next(bool with_scan) {
   m.prev_truth = f.truth;
 
   // True Frenet state on the active piece of Γ.
-  const Pose2 p2{f.truth.x, f.truth.y, f.truth.yaw};
-  const double d = m.world.route.project(p2, m.route_hint, 3.0).state.s;
-  m.route_hint = d;
-  const EdgePiece& piece = active_piece(m.world, d);
-  const std::size_t pi = static_cast<std::size_t>(&piece - m.world.pieces.data());
-  const Projection proj = piece.edge.project(p2, m.hints[pi], 3.0);
-  m.hints[pi] = proj.state.s;
-  f.piece = &piece;
-  if (proj.inside) {
-    control::FrenetState st = proj.state;
-    st.s += piece.s_offset;
-    f.frenet = st;
-  }
+  const TruthSample truth = m.truth->at({f.truth.x, f.truth.y, f.truth.yaw});
+  f.piece = truth.piece;
+  f.frenet = truth.frenet;
 
   if (with_scan) {
     std::mt19937_64 rng(static_cast<std::uint64_t>(m.sc.seed) * 1000003ULL + k);

@@ -211,13 +211,13 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<Eigen::Vector
       // Direction: principal axis of the last few points at this end (two
       // points alone turn a trunk centre's noise into a wrong heading).
       Eigen::Vector2d dir(forward ? 1.0 : -1.0, 0.0);
-      const std::size_t k = std::min<std::size_t>(chain.size(), 4);
-      if (k >= 2) {
+      const std::size_t last = std::min<std::size_t>(chain.size(), 4);
+      if (last >= 2) {
         Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-        for (std::size_t i = 0; i < k; ++i) mean += chain[forward ? chain.size() - 1 - i : i]->r;
-        mean /= static_cast<double>(k);
+        for (std::size_t i = 0; i < last; ++i) mean += chain[forward ? chain.size() - 1 - i : i]->r;
+        mean /= static_cast<double>(last);
         Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-        for (std::size_t i = 0; i < k; ++i) {
+        for (std::size_t i = 0; i < last; ++i) {
           const Eigen::Vector2d d = chain[forward ? chain.size() - 1 - i : i]->r - mean;
           cov += d * d.transpose();
         }
@@ -367,7 +367,7 @@ EdgeEstimate EdgeTracker::process(const ScanInput& in) {
     if (cluster_pts.size() > kMaxModelPoints) {
       const double stride = static_cast<double>(cluster_pts.size()) / kMaxModelPoints;
       for (std::size_t k = 0; k < kMaxModelPoints; ++k) {
-        cluster_pts[k] = cluster_pts[static_cast<std::size_t>(k * stride)];
+        cluster_pts[k] = cluster_pts[static_cast<std::size_t>(static_cast<double>(k) * stride)];
       }
       cluster_pts.resize(kMaxModelPoints);
     }
@@ -394,8 +394,8 @@ EdgeEstimate EdgeTracker::process(const ScanInput& in) {
     return out;
   }
   if (config_.validity.consensus_threshold > 0.0) {
-    auto kept = quadratic_consensus(out.edge_points, robot, config_.validity.consensus_threshold, 0.1);
-    if (static_cast<int>(kept.size()) >= config_.validity.min_points) out.edge_points = std::move(kept);
+    auto consensus = quadratic_consensus(out.edge_points, robot, config_.validity.consensus_threshold, 0.1);
+    if (static_cast<int>(consensus.size()) >= config_.validity.min_points) out.edge_points = std::move(consensus);
   }
   EdgeFit f = fit(out.edge_points, robot);
   // Robust refit: points far off the first fit (a weed, a branch tip, the

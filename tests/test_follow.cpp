@@ -1,0 +1,101 @@
+// The closed loop of `edgetrack follow` (issue 5): a short follow must track
+// the row, and a row that ends must bring the robot to a stop. Bounds are
+// loose on purpose (perception is still being tuned): they catch a broken
+// loop, not a 1 cm regression. Measured values are in README.md.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <ostream>
+
+#include "common/follow_loop.hpp"
+#include "edgetrack/control/config.hpp"
+
+namespace edgetrack::apps {
+namespace {
+
+FollowConfig short_follow(const std::string& world, control::RobotKind kind, double length) {
+  FollowConfig c;
+  c.scenario = data::make_scenario(world, 3, std::nullopt, length);
+  c.robot = data::robot_preset(kind);
+  c.robot.controller.v_desired = 1.0;
+  return c;
+}
+
+void expect_finite_commands(const std::vector<FollowStep>& log) {
+  for (const auto& f : log) {
+    const auto& c = f.control.command;
+    ASSERT_TRUE(std::isfinite(c.v) && std::isfinite(c.omega) && std::isfinite(c.delta_f) &&
+                std::isfinite(c.delta_r))
+        << "step " << f.index;
+  }
+}
+
+struct Case {
+  control::RobotKind kind;
+  const char* name;
+};
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
+std::string case_name(const ::testing::TestParamInfo<Case>& p) { return p.param.name; }
+
+class FollowStraight : public ::testing::TestWithParam<Case> {};
+
+TEST_P(FollowStraight, TracksTheRowAfterSettling) {
+  const FollowConfig c = short_follow("rows-straight", GetParam().kind, 12.0);
+  const auto log = run_follow(c);
+  ASSERT_GT(log.size(), 100u);
+  expect_finite_commands(log);
+  const double settling = control::settling_from_gain(c.robot.controller.gains.k_y);
+  const FollowSummary s = summarize(log, settling);
+  RecordProperty("rms_ey_cm", std::to_string(100 * s.rms_ey));
+  RecordProperty("valid_percent", std::to_string(100 * s.valid_fraction));
+  EXPECT_GT(s.scored, 50u);
+  EXPECT_LT(s.rms_ey, 0.15) << "true |e_y| RMS after " << settling << " m";
+  EXPECT_LT(s.max_ey, 0.35);
+  EXPECT_GT(s.valid_fraction, 0.8);
+  EXPECT_GT(s.distance, 10.0) << "the robot must drive the row";
+  EXPECT_EQ(s.final_status, FollowStatus::Tracking);
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, FollowStraight,
+                         ::testing::Values(Case{control::RobotKind::FourWheelSteering, "fourws"},
+                                           Case{control::RobotKind::SkidSteer, "skid"},
+                                           Case{control::RobotKind::CarLike, "car"}),
+                         case_name);
+
+TEST(Follow, StopsAtTheEndOfTheRow) {
+  FollowConfig c = short_follow("rows-end", control::RobotKind::FourWheelSteering, 10.0);
+  const auto log = run_follow(c);
+  ASSERT_FALSE(log.empty());
+  expect_finite_commands(log);
+  const FollowStep& last = log.back();
+  EXPECT_TRUE(last.status == FollowStatus::Stopped || last.status == FollowStatus::RowEnd)
+      << to_string(last.status);
+  EXPECT_EQ(last.control.command.v, 0.0);
+  EXPECT_LT(std::abs(last.actual.v), 0.05);
+  // It never drives on a stale edge for more than the coasting distance: the
+  // robot stops within coast distance + braking of the last accepted estimate.
+  double last_accepted_x = 0.0;
+  bool saw_row_end = false;
+  for (const auto& f : log) {
+    if (f.accepted) last_accepted_x = f.odom.x;
+    saw_row_end = saw_row_end || f.status == FollowStatus::RowEnd;
+  }
+  EXPECT_TRUE(saw_row_end);
+  EXPECT_LT(last.odom.x - last_accepted_x, c.safety.coast_distance + 1.5);
+}
+
+TEST(Follow, RejectsAYdWhoseSignDisagreesWithTheWorld) {
+  FollowConfig c = short_follow("rows-straight", control::RobotKind::SkidSteer, 12.0);
+  c.y_d = +1.5;  // rows-straight follows a row on the left: y_d < 0
+  try {
+    FollowLoop loop(c);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--y-d"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace edgetrack::apps

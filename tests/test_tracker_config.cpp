@@ -1,0 +1,51 @@
+// config/perception.yaml is complete and equals the built-in defaults; bad
+// values name their field.
+#include <fstream>
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "common/robot_config.hpp"
+#include "common/tracker_config.hpp"
+
+namespace ea = edgetrack::apps;
+using ::testing::HasSubstr;
+
+TEST(TrackerConfig, ShippedFileEqualsTheDefaults) {
+  const auto c = ea::load_tracker_config(std::string(EDGETRACK_SOURCE_DIR) + "/config/perception.yaml");
+  const edgetrack::perception::TrackerConfig d;
+  EXPECT_EQ(c.method, d.method);
+  EXPECT_EQ(c.accumulate, d.accumulate);
+  EXPECT_DOUBLE_EQ(c.roi_extra_width, d.roi_extra_width);
+  EXPECT_DOUBLE_EQ(c.clear_range, d.clear_range);
+  EXPECT_DOUBLE_EQ(c.map.resolution, d.map.resolution);
+  EXPECT_DOUBLE_EQ(c.map.window, d.map.window);
+  EXPECT_EQ(c.map.raw_points_per_voxel, d.map.raw_points_per_voxel);
+  EXPECT_DOUBLE_EQ(c.ground.band_max, d.ground.band_max);
+  EXPECT_DOUBLE_EQ(c.cluster.tolerance, d.cluster.tolerance);
+  EXPECT_DOUBLE_EQ(c.model.canopy_radius_max, d.model.canopy_radius_max);
+  EXPECT_DOUBLE_EQ(c.selection.chain_tolerance_per_m, d.selection.chain_tolerance_per_m);
+  EXPECT_DOUBLE_EQ(c.fit.noise_sigma, d.fit.noise_sigma);
+  EXPECT_DOUBLE_EQ(c.fit.outlier_min, d.fit.outlier_min);
+  EXPECT_EQ(c.fit.min_points, d.fit.min_points);
+  EXPECT_DOUBLE_EQ(c.validity.consensus_threshold, d.validity.consensus_threshold);
+  EXPECT_DOUBLE_EQ(c.validity.front_margin, d.validity.front_margin);
+}
+
+TEST(TrackerConfig, ErrorsNameTheField) {
+  auto error_of = [](const std::string& yaml) {
+    try {
+      ea::parse_tracker_config(yaml, "p.yaml");
+    } catch (const ea::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_THAT(error_of("map: {resolution: 0}\n"), HasSubstr("map.resolution"));
+  EXPECT_THAT(error_of("map:\n  resolutoin: 0.1\n"), HasSubstr("p.yaml:2: map.resolutoin: unknown key"));
+  EXPECT_THAT(error_of("method: magic\n"), HasSubstr("unknown method 'magic'"));
+  EXPECT_THAT(error_of("cluster: {min_points: 2.5}\n"), HasSubstr("expected an integer"));
+  EXPECT_THAT(error_of("ground: {band_min: 1.0, band_max: 0.5}\n"), HasSubstr("ground.band_max"));
+  EXPECT_EQ(error_of(""), "");
+}
