@@ -1,6 +1,7 @@
 # Shared app code: plots, robot configuration files.
 add_library(edgetrack_app_common STATIC
   common/plot.cpp
+  common/paper_plots.cpp
   common/robot_config.cpp
   common/birdseye.cpp
   common/tracker_config.cpp

@@ -8,7 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "commands.hpp"
-#include "common/plot.hpp"
+#include "common/paper_plots.hpp"
 #include "common/robot_config.hpp"
 #include "edgetrack/control/config.hpp"
 #include "edgetrack/data/closed_loop.hpp"
@@ -16,7 +16,6 @@
 namespace edgetrack::apps {
 namespace {
 
-using control::rad2deg;
 
 struct ControlSimOptions {
   std::string robot = "4ws";
@@ -55,38 +54,12 @@ void write_log(const std::string& file, const std::vector<data::LoopSample>& log
 
 void write_plots(const std::string& dir, const std::vector<data::LoopSample>& log, double y_d,
                  control::RobotKind kind) {
-  std::vector<double> s, ey, theta, theta_d, left, right, theta2, clear;
+  PaperTraces t;
   for (const auto& r : log) {
-    s.push_back(r.truth.s);
-    ey.push_back((r.truth.y - y_d) * 100.0);
-    theta.push_back(rad2deg(r.truth.theta));
-    theta_d.push_back(rad2deg(r.diagnostics.theta_d));
-    left.push_back(rad2deg(r.diagnostics.theta_col_left));
-    right.push_back(rad2deg(r.diagnostics.theta_col_right));
-    theta2.push_back(rad2deg(r.diagnostics.theta2));
-    clear.push_back(r.clearance);
+    const auto& d = r.diagnostics;
+    t.add(r.truth.s, r.truth.y - y_d, r.truth.theta, d.theta_d, d.theta_col_left, d.theta_col_right, d.theta2);
   }
-  LinePlot err{"Tracking error (paper Fig. 9 / 12)", "s [m]", "e_y [cm]", {}};
-  err.series.push_back(make_series("e_y = y - y_d", s, ey, "blue"));
-  save_plot(err, dir + "/error_y.png");
-
-  const bool right_side = y_d > 0.0;
-  LinePlot head{"Headings and collision bound (paper Fig. 10 / 13)", "s [m]", "angle [deg]", {}};
-  head.series.push_back(make_series("theta", s, theta, "blue"));
-  head.series.push_back(make_series("theta_d (clamped)", s, theta_d, "magenta"));
-  if (kind == control::RobotKind::FourWheelSteering) {
-    head.series.push_back(make_series("theta_2 = theta + delta_R", s, theta2, "black"));
-  }
-  head.series.push_back(right_side ? make_series("theta_col_right", s, right, "red")
-                                   : make_series("theta_col_left", s, left, "red"));
-  save_plot(head, dir + "/heading.png");
-
-  if (kind == control::RobotKind::FourWheelSteering) {
-    LinePlot par{"theta_2 and theta (paper Fig. 14)", "s [m]", "angle [deg]", {}};
-    par.series.push_back(make_series("theta_2", s, theta2, "black"));
-    par.series.push_back(make_series("theta", s, theta, "blue"));
-    save_plot(par, dir + "/theta2.png");
-  }
+  save_paper_plots(dir, t, y_d > 0.0, kind == control::RobotKind::FourWheelSteering);
 }
 
 void run(const ControlSimOptions& o) {

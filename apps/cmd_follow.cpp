@@ -16,7 +16,7 @@
 #include "commands.hpp"
 #include "common/birdseye.hpp"
 #include "common/follow_loop.hpp"
-#include "common/plot.hpp"
+#include "common/paper_plots.hpp"
 #include "common/progress.hpp"
 #include "common/robot_config.hpp"
 #include "common/tracker_config.hpp"
@@ -175,39 +175,18 @@ cv::Mat draw_frame(const FollowStep& f, const data::World& world, const data::Po
 // ---- plots -----------------------------------------------------------------
 
 void write_plots(const std::string& dir, const std::vector<FollowStep>& log, control::RobotKind kind) {
-  std::vector<double> s, ey, ey_est, theta, theta_d, left, right, theta2;
+  PaperTraces t;
+  t.s_label = "s (true) [m]";
   bool right_side = false;
   for (const auto& f : log) {
     if (!f.truth) continue;
     right_side = f.y_d > 0.0;
-    s.push_back(f.truth->s);
-    ey.push_back(100.0 * (f.truth->y - f.y_d));
-    ey_est.push_back(f.estimate.valid ? 100.0 * (f.estimate.state.y - f.y_d) : std::nan(""));
-    theta.push_back(rad2deg(f.truth->theta));
-    theta_d.push_back(rad2deg(f.control.diagnostics.theta_d));
-    left.push_back(rad2deg(f.control.diagnostics.theta_col_left));
-    right.push_back(rad2deg(f.control.diagnostics.theta_col_right));
-    theta2.push_back(rad2deg(f.truth->theta + f.actual.delta_r));
+    const auto& d = f.control.diagnostics;
+    t.add(f.truth->s, f.truth->y - f.y_d, f.truth->theta, d.theta_d, d.theta_col_left, d.theta_col_right,
+          f.truth->theta + f.actual.delta_r);
+    t.ey_estimate.push_back(f.estimate.valid ? 100.0 * (f.estimate.state.y - f.y_d) : std::nan(""));
   }
-  if (s.empty()) return;
-  LinePlot err{"Tracking error (paper Fig. 9 / 12)", "s (true) [m]", "e_y [cm]", {}};
-  err.series.push_back(make_series("true e_y = y - y_d", s, ey, "blue"));
-  err.series.push_back(make_series("estimated e_y", s, ey_est, "orange", true));
-  save_plot(err, dir + "/error_y.png");
-
-  LinePlot head{"Headings and collision bound (paper Fig. 10 / 13)", "s (true) [m]", "angle [deg]", {}};
-  head.series.push_back(make_series("theta (true)", s, theta, "blue"));
-  head.series.push_back(make_series("theta_d (clamped)", s, theta_d, "magenta"));
-  head.series.push_back(right_side ? make_series("theta_col_right", s, right, "red")
-                                   : make_series("theta_col_left", s, left, "red"));
-  save_plot(head, dir + "/heading.png");
-
-  if (kind == control::RobotKind::FourWheelSteering) {
-    LinePlot par{"theta_2 and theta (paper Fig. 14)", "s (true) [m]", "angle [deg]", {}};
-    par.series.push_back(make_series("theta_2 = theta + delta_R", s, theta2, "black"));
-    par.series.push_back(make_series("theta", s, theta, "blue"));
-    save_plot(par, dir + "/theta2.png");
-  }
+  save_paper_plots(dir, t, right_side, kind == control::RobotKind::FourWheelSteering);
 }
 
 // ---- run -------------------------------------------------------------------

@@ -43,6 +43,18 @@ double p99(const std::vector<double>& v) { return quantile(v, 0.99); }
 
 }  // namespace
 
+// 50 / 100 / 400 points, 30 repetitions, median and tails.
+static void point_counts_with_tails(benchmark::internal::Benchmark* b) {
+  b->Arg(50)
+      ->Arg(100)
+      ->Arg(400)
+      ->Unit(benchmark::kMicrosecond)
+      ->Repetitions(30)
+      ->ReportAggregatesOnly(true)
+      ->ComputeStatistics("p95", p95)
+      ->ComputeStatistics("p99", p99);
+}
+
 static void BM_FitEdgeCurve(benchmark::State& state) {
   const auto pts = row_points(static_cast<int>(state.range(0)));
   for (auto _ : state) {
@@ -50,15 +62,7 @@ static void BM_FitEdgeCurve(benchmark::State& state) {
     benchmark::DoNotOptimize(fit);
   }
 }
-BENCHMARK(BM_FitEdgeCurve)
-    ->Arg(50)
-    ->Arg(100)
-    ->Arg(400)
-    ->Unit(benchmark::kMicrosecond)
-    ->Repetitions(30)
-    ->ReportAggregatesOnly(true)
-    ->ComputeStatistics("p95", p95)
-    ->ComputeStatistics("p99", p99);
+BENCHMARK(BM_FitEdgeCurve)->Apply(point_counts_with_tails);
 
 static void BM_FitPoly2(benchmark::State& state) {
   const auto pts = row_points(static_cast<int>(state.range(0)));
@@ -67,15 +71,7 @@ static void BM_FitPoly2(benchmark::State& state) {
     benchmark::DoNotOptimize(fit);
   }
 }
-BENCHMARK(BM_FitPoly2)
-    ->Arg(50)
-    ->Arg(100)
-    ->Arg(400)
-    ->Unit(benchmark::kMicrosecond)
-    ->Repetitions(30)
-    ->ReportAggregatesOnly(true)
-    ->ComputeStatistics("p95", p95)
-    ->ComputeStatistics("p99", p99);
+BENCHMARK(BM_FitPoly2)->Apply(point_counts_with_tails);
 
 static void BM_FitLine(benchmark::State& state) {
   const auto pts = row_points(static_cast<int>(state.range(0)));
@@ -84,14 +80,6 @@ static void BM_FitLine(benchmark::State& state) {
     benchmark::DoNotOptimize(fit);
   }
 }
-BENCHMARK(BM_FitLine)
-    ->Arg(50)
-    ->Arg(100)
-    ->Arg(400)
-    ->Unit(benchmark::kMicrosecond)
-    ->Repetitions(30)
-    ->ReportAggregatesOnly(true)
-    ->ComputeStatistics("p95", p95)
-    ->ComputeStatistics("p99", p99);
+BENCHMARK(BM_FitLine)->Apply(point_counts_with_tails);
 
 BENCHMARK_MAIN();
