@@ -6,11 +6,17 @@ add_library(edgetrack_app_common STATIC
   common/birdseye.cpp
   common/tracker_config.cpp
   common/accuracy.cpp
-  common/follow_loop.cpp)
+  common/follow_loop.cpp
+  common/footprint.cpp
+  common/edge_view.cpp
+  common/replay.cpp
+  common/clearance.cpp
+  common/bench_suite.cpp
+  common/bench_report.cpp)
 target_include_directories(edgetrack_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(edgetrack_app_common
   PUBLIC edgetrack::data edgetrack::perception edgetrack::dataset
-  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs yaml-cpp)
+  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio opencv_highgui yaml-cpp)
 edgetrack_set_warnings(edgetrack_app_common)
 
 add_executable(edgetrack
@@ -20,7 +26,9 @@ add_executable(edgetrack
   cmd_generate.cpp
   cmd_view.cpp
   cmd_scan2edge.cpp
-  cmd_follow.cpp)
+  cmd_follow.cpp
+  cmd_replay.cpp
+  cmd_bench.cpp)
 target_link_libraries(edgetrack PRIVATE edgetrack_app_common CLI11::CLI11 spdlog::spdlog pcl_common)
 target_include_directories(edgetrack SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(edgetrack PRIVATE edgetrack::world edgetrack::dataset opencv_core opencv_imgproc opencv_videoio opencv_highgui opencv_imgcodecs)

@@ -7,14 +7,10 @@
 #include <fstream>
 #include <optional>
 
-#include <opencv2/highgui.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 #include <spdlog/spdlog.h>
 
 #include "commands.hpp"
-#include "common/birdseye.hpp"
+#include "common/edge_view.hpp"
 #include "common/follow_loop.hpp"
 #include "common/paper_plots.hpp"
 #include "common/progress.hpp"
@@ -40,6 +36,7 @@ struct FollowOptions {
   double coast_distance = 1.5;
   bool no_window = false;
   bool no_video = false;
+  bool true_state = false;
   int snapshot_every = 0;  // also write every K-th view frame as PNG
   std::string out;
 };
@@ -84,92 +81,23 @@ void write_row(std::ostream& os, const FollowStep& f) {
      << e.candidates.size() << ',' << e.edge_points.size() << '\n';
 }
 
-// ---- the live view ---------------------------------------------------------
+// ---- the live view (common/edge_view) ------------------------------------
 
-const cv::Scalar kScan(160, 110, 40), kMap(205, 205, 205), kCand(0, 140, 255), kEdgePts(40, 160, 40),
-    kFit(40, 40, 220), kTruth(20, 20, 20), kDesired(200, 0, 200), kRobot(200, 90, 30);
-
-// Everything is drawn in the odom frame around the robot; the true edge is
-// brought there through the current world -> odom offset (odometry drift).
-cv::Mat draw_frame(const FollowStep& f, const data::World& world, const data::Pose3& sensor, bool sensor_3d,
-                   const control::Geometry& g, control::RobotKind kind) {
-  const Eigen::Vector2d c(f.odom.x, f.odom.y);
-  const Eigen::Vector2d fw(std::cos(f.odom.yaw), std::sin(f.odom.yaw)), lf(-fw.y(), fw.x());
-  const Eigen::Vector2d centre = c + 4.0 * fw;  // the robot looks ahead: show more of that
-  BirdsEye view(centre - Eigen::Vector2d(10, 10), centre + Eigen::Vector2d(10, 10), 800);
-  view.points(f.estimate.map_points, kMap, 2);
-  std::vector<Eigen::Vector2d> scan;
-  const Eigen::Isometry3d T = f.odom.isometry() * sensor.isometry();
-  scan.reserve(f.scan.size());
-  const Eigen::Isometry3d T_bs = sensor.isometry();
-  for (const auto& p : f.scan) {
-    const Eigen::Vector3d q = p.cast<double>();
-    if (sensor_3d && (T_bs * q).z() < 0.15) continue;  // 3D: the ground rings hide everything else
-    scan.push_back((T * q).head<2>());
-  }
-  view.points(scan, kScan, 1);
-  // world -> odom: odom_T_base * (world_T_base)^-1, planar.
-  const double dyaw = f.odom.yaw - f.truth_pose.yaw;
-  const Eigen::Rotation2Dd R(dyaw);
-  const Eigen::Vector2d tw(f.truth_pose.x, f.truth_pose.y);
-  std::vector<Eigen::Vector2d> truth;
-  for (const auto& piece : world.pieces) {
-    const auto& pts = piece.edge.points();
-    for (std::size_t i = 0; i < pts.size(); i += 5) {
-      if ((pts[i] - tw).norm() < 16.0) truth.push_back(c + R * (pts[i] - tw));
-    }
-  }
-  view.polyline(truth, kTruth, 1, true);
-  if (f.estimate.has_curve) {
-    view.polyline(f.estimate.curve.points(), kFit, 2);
-    std::vector<Eigen::Vector2d> desired;
-    const auto& curve = f.estimate.curve;
-    for (double s = 0.0; s <= curve.length(); s += 0.2) {
-      const data::Pose2 p = curve.pose_at(s, f.y_d);
-      desired.emplace_back(p.x, p.y);
-    }
-    view.polyline(desired, kDesired, 1, true);
-  }
-  view.points(f.estimate.candidates, kCand, 3);
-  view.points(f.estimate.edge_points, kEdgePts, 4);
-  // Footprint: reference point (rear axle / centre) to L1 ahead, ±T.
-  const double back = kind == control::RobotKind::SkidSteer ? g.wheelbase / 2 : 0.3;
-  const std::vector<cv::Point> fp = {
-      view.px(c - back * fw + g.half_track * lf), view.px(c + g.front_length * fw + g.half_track * lf),
-      view.px(c + g.front_length * fw - g.half_track * lf), view.px(c - back * fw - g.half_track * lf)};
-  cv::polylines(view.image(), fp, true, kRobot, 2, cv::LINE_AA);  // BirdsEye::polyline skips long edges
-  view.robot(c, f.odom.yaw, kRobot);
-  const auto& cmd = f.control.command;
-  char line[200];
-  if (kind == control::RobotKind::SkidSteer) {
-    std::snprintf(line, sizeof line, "t %.1f s  %s  v %.2f m/s  omega %+.2f rad/s", f.t, to_string(f.status),
-                  cmd.v, cmd.omega);
-  } else {
-    std::snprintf(line, sizeof line, "t %.1f s  %s  v %.2f m/s  dF %+.1f deg  dR %+.1f deg", f.t,
-                  to_string(f.status), cmd.v, rad2deg(cmd.delta_f), rad2deg(cmd.delta_r));
-  }
-  view.legend({{"scan", kScan},
-               {"map points", kMap},
-               {"structure candidates", kCand},
-               {"edge points", kEdgePts},
-               {"fitted edge", kFit},
-               {"desired path (y_d)", kDesired},
-               {"true edge", kTruth},
-               {"robot footprint", kRobot}},
-              line);
-  std::string est = f.estimate.valid ? cv::format("estimate y %+.3f m  theta %+.2f deg", f.estimate.state.y,
-                                                  rad2deg(f.estimate.state.theta))
-                                     : "estimate invalid: " + f.estimate.status;
-  if (f.truth) est += cv::format("   true e_y %+.3f m", f.truth->y - f.y_d);
-  cv::putText(view.image(), est, {10, view.image().rows - 16}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {20, 20, 20}, 1,
-              cv::LINE_AA);
-  const cv::Scalar status_colour =
-      f.status == FollowStatus::Tracking ? cv::Scalar(40, 160, 40)
-      : f.status == FollowStatus::Coasting ? cv::Scalar(0, 160, 230) : cv::Scalar(30, 30, 220);
-  cv::putText(view.image(), to_string(f.status), {view.image().cols - 170, 30}, cv::FONT_HERSHEY_SIMPLEX, 0.9,
-              status_colour, 2, cv::LINE_AA);
-  view.scale_bar();
-  return view.image();
+ViewFrame view_frame(const FollowStep& f, const std::vector<Eigen::Vector2d>& true_edge) {
+  ViewFrame v;
+  v.t = f.t;
+  v.odom = f.odom;
+  v.scan = &f.scan;
+  v.estimate = &f.estimate;
+  v.y_d = f.y_d;
+  v.status = to_string(f.status);
+  v.level = f.status == FollowStatus::Tracking   ? StatusLevel::Ok
+            : f.status == FollowStatus::Coasting ? StatusLevel::Warning
+                                                 : StatusLevel::Stop;
+  v.command = f.control.command;
+  if (f.truth) v.true_e_y = f.truth->y - f.y_d;
+  v.true_edge = world_to_odom(true_edge, f.truth_pose, f.odom, 16.0, 5);
+  return v;
 }
 
 // ---- plots -----------------------------------------------------------------
@@ -205,6 +133,7 @@ FollowConfig make_config(const FollowOptions& o) {
   if (!(o.coast_distance >= 0.0)) throw ConfigError("--coast-distance must be >= 0");
   cfg.safety.coast_distance = o.coast_distance;
   cfg.y_d = o.y_d;
+  cfg.true_state = o.true_state;
   if (!o.config.empty()) cfg.tracker = load_tracker_config(o.config);
   return cfg;
 }
@@ -222,10 +151,19 @@ void run(const FollowOptions& o) {
   spdlog::info("follow: world '{}' ({} LiDAR, {:.0f} Hz), {} robot, y_d {:+.2f} m, v {:.2f} m/s, seed {}",
                o.world, data::to_string(cfg.scenario.lidar.kind), cfg.scenario.lidar.rate_hz,
                control::to_string(kind), loop->y_d(), cfg.robot.controller.v_desired, o.seed);
+  if (cfg.true_state) spdlog::info("follow: --true-state: the controller is fed the TRUE Frenet state");
 
-  const bool window = !o.no_window && std::getenv("DISPLAY") != nullptr && *std::getenv("DISPLAY") != '\0';
-  cv::VideoWriter video;
-  const std::string video_path = o.out + "/run.mp4";
+  ViewOutputConfig vc;
+  vc.video_path = o.no_video ? "" : o.out + "/run.mp4";
+  vc.window = !o.no_window && display_available();
+  vc.window_title = "edgetrack follow";
+  vc.snapshot_dir = o.out + "/frames";
+  vc.snapshot_every = o.snapshot_every;
+  vc.fps = 1.0 / loop->scan_period();
+  ViewOutput view(vc);
+  const ViewSetup setup{cfg.scenario.sensor_pose, cfg.scenario.lidar.kind == data::SensorKind::Lidar3D, kind,
+                        cfg.robot.controller.geometry};
+  const std::vector<Eigen::Vector2d> true_edge = true_edge_polyline(loop->world());
   std::ofstream csv(o.out + "/log.csv");
   if (!csv) throw std::runtime_error("cannot write " + o.out + "/log.csv");
   csv.precision(9);
@@ -236,28 +174,7 @@ void run(const FollowOptions& o) {
   while (!loop->done()) {
     const FollowStep& f = loop->step();
     write_row(csv, f);
-    const bool snap = o.snapshot_every > 0 && f.index % static_cast<std::size_t>(o.snapshot_every) == 0;
-    if (!o.no_video || window || snap) {
-      const cv::Mat frame = draw_frame(f, loop->world(), cfg.scenario.sensor_pose,
-                                   cfg.scenario.lidar.kind == data::SensorKind::Lidar3D,
-                                   cfg.robot.controller.geometry, kind);
-      if (!o.no_video) {
-        if (!video.isOpened()) {
-          video.open(video_path, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 1.0 / loop->scan_period(),
-                     frame.size());
-          if (!video.isOpened()) throw std::runtime_error("cannot open video writer for " + video_path);
-        }
-        video.write(frame);
-      }
-      if (snap) {
-        std::filesystem::create_directories(o.out + "/frames");
-        cv::imwrite(o.out + cv::format("/frames/frame_%06zu.png", f.index), frame);
-      }
-      if (window) {
-        cv::imshow("edgetrack follow", frame);
-        cv::waitKey(1);
-      }
-    }
+    if (view.wants(f.index)) view.show(draw_edge_view(setup, view_frame(f, true_edge)), f.index);
     FollowStep light = f;  // keep what the plots and the summary need
     light.scan = {};
     light.estimate.map_points = {};
@@ -269,7 +186,7 @@ void run(const FollowOptions& o) {
   }
   progress.finish();
   if (!csv) throw std::runtime_error("error while writing " + o.out + "/log.csv");
-  video.release();
+  view.close();
   write_plots(o.out, log, kind);
 
   const double settling = control::settling_from_gain(cfg.robot.controller.gains.k_y);
@@ -312,6 +229,9 @@ void register_follow(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--no-window", o->no_window, "Never open a window");
   cmd->add_flag("--no-video", o->no_video, "Do not write run.mp4 (faster)");
+  cmd->add_flag("--true-state", o->true_state,
+                "Feed the controller the true Frenet state (perception still runs and is logged): "
+                "tells control failures from perception failures");
   cmd->add_option("--snapshot-every", o->snapshot_every, "Also write every K-th frame as DIR/frames/frame_NNNNNN.png");
   cmd->add_option("--out", o->out, "Output directory")->required();
   cmd->callback([o]() { run(*o); });

@@ -65,3 +65,14 @@ target_link_libraries(test_follow PRIVATE edgetrack_app_common)
 
 edgetrack_add_test(test_tracker_config test_tracker_config.cpp)
 target_link_libraries(test_tracker_config PRIVATE edgetrack_app_common)
+
+# `edgetrack replay` (open loop over a dataset) and `edgetrack bench` (issue 5).
+edgetrack_add_test(test_replay test_replay.cpp)
+target_link_libraries(test_replay PRIVATE edgetrack_app_common edgetrack::world)
+edgetrack_add_test(test_clearance test_clearance.cpp)
+target_link_libraries(test_clearance PRIVATE edgetrack_app_common)
+if(TARGET edgetrack)
+  edgetrack_add_test(test_app_cli test_app_cli.cpp)
+  target_compile_definitions(test_app_cli PRIVATE EDGETRACK_BIN="$<TARGET_FILE:edgetrack>")
+  add_dependencies(test_app_cli edgetrack)
+endif()

@@ -52,6 +52,14 @@ control::FrenetState on_line(const EdgeLine& l, const data::Pose2& robot) {
   return {l.s + d.dot(t), t.x() * d.y() - t.y() * d.x(), control::wrap_angle(robot.yaw - l.heading), 0.0};
 }
 
+// The true edge's tangent line at the robot, in odom: the robot sits at y on
+// the left normal of a line of heading yaw - theta.
+EdgeLine true_line(const control::FrenetState& truth, const data::Pose2& robot) {
+  const double h = robot.yaw - truth.theta;
+  const Eigen::Vector2d n(-std::sin(h), std::cos(h));
+  return {Eigen::Vector2d(robot.x, robot.y) - truth.y * n, h, truth.s};
+}
+
 bool agrees(const control::FrenetState& a, const control::FrenetState& b, const SafetyConfig& c) {
   return std::abs(a.y - b.y) <= c.max_jump && std::abs(control::wrap_angle(a.theta - b.theta)) <= c.max_heading_jump;
 }
@@ -216,7 +224,19 @@ const FollowStep& FollowLoop::step() {
     m.rival = line_of(f.estimate, odom2);
     f.accepted = m.rival_count >= safety.reanchor_scans;
   }
-  if (f.accepted) {
+  if (m.cfg.true_state) {
+    f.accepted = f.truth.has_value();
+  }
+  if (f.accepted && m.cfg.true_state) {
+    f.status = FollowStatus::Tracking;
+    f.fed = *f.truth;
+    m.has_valid = true;
+    m.ever_valid = true;
+    m.last = true_line(*f.truth, odom2);
+    m.coasted = 0.0;
+    m.row_end_seen = false;
+    drive = true;
+  } else if (f.accepted) {
     f.status = FollowStatus::Tracking;
     f.fed = f.estimate.state;
     m.has_valid = true;

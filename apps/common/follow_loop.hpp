@@ -58,6 +58,12 @@ struct FollowConfig {
   perception::TrackerConfig tracker;
   SafetyConfig safety;
   double max_time = 600.0;         // s of simulated time
+  // Feed the controller the TRUE Frenet state instead of the estimate
+  // (perception still runs and is logged). Separates control from
+  // perception: a run that fails with the estimate but not with the truth
+  // fails in perception. Where the world has no structure beside the robot,
+  // the supervisor coasts on the last true tangent line as usual.
+  bool true_state = false;
 };
 
 struct FollowStep {
