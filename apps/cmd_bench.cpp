@@ -130,6 +130,15 @@ void run(const BenchOptions& o) {
                  control::rad2deg(r.summary.rms_theta), 100 * r.summary.valid_fraction, r.min_clearance,
                  to_string(r.summary.final_status));
   }
+  // The bound needs the structure within T + a + L1 of the reference point:
+  // the skid preset at 1 m never comes that close on a continuous edge, so
+  // both presets are shown on control-sim's inside corner.
+  run.corners.push_back(run_corner(control::RobotKind::SkidSteer, 1.0, 2.0));
+  run.corners.push_back(run_corner(control::RobotKind::FourWheelSteering, -0.9, 5.0));
+  for (const auto& c : run.corners) {
+    spdlog::info("{:>28}: collision bound active on {} steps ({:.1f} m), min footprint clearance {:.2f} m", c.name,
+                 c.clamp_steps, c.clamp_distance, c.min_clearance);
+  }
   run.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   write_bench_report(o.out, run);
   std::size_t met = 0, targets = 0;

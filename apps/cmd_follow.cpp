@@ -1,8 +1,8 @@
 // edgetrack follow: the live closed loop (simulated world + LiDAR -> perception
 // -> control -> simulated robot), shown as a bird's-eye view (window when a
 // display exists, always DIR/run.mp4), logged to DIR/log.csv and plotted as
-// the paper's figures. The loop itself is common/follow_loop.*.
-#include <cstdlib>
+// the paper's figures. The loop is common/follow_loop.*, the view
+// common/edge_view.* (shared with replay).
 #include <filesystem>
 #include <fstream>
 #include <optional>

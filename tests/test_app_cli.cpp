@@ -168,12 +168,12 @@ TEST(BenchCli, QuickReportIsCompleteAndFinite) {
   ASSERT_EQ(r.code, 0) << r.output;
   const std::string md = slurp(out / "report.md");
   for (const char* section : {"## Closed-loop targets", "## Closed loop", "## Perception accuracy",
-                              "## Per-stage timing", "machine:"}) {
+                              "## Per-stage timing", "## The collision bound at an inside corner", "machine:"}) {
     EXPECT_THAT(md, HasSubstr(section));
   }
   EXPECT_THAT(md, ::testing::Not(HasSubstr("nan")));
   EXPECT_THAT(md, ::testing::Not(HasSubstr("inf |")));
-  for (const char* png : {"indoor_heading.png", "indoor_clearance.png", "timing_2d.png", "accuracy_straight-2d.png",
+  for (const char* png : {"indoor-skid_heading.png", "indoor-skid_clearance.png", "corner-4ws_heading.png", "timing_2d.png", "accuracy_straight-2d.png",
                           "loop_straight-4ws-s3/theta2.png"}) {
     EXPECT_GT(fs::exists(out / png) ? fs::file_size(out / png) : 0u, 1000u) << png;
   }

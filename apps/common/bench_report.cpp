@@ -155,14 +155,14 @@ void indoor_plots(const std::string& dir, const LoopResult& r) {
   head.series.push_back(make_series("theta", t.s, t.theta, "blue"));
   head.series.push_back(make_series("theta_d (clamped)", t.s, t.theta_d, "magenta"));
   head.series.push_back(make_series("collision bound, structure side", t.s, r.bound_active_side_deg, "red"));
-  save_plot(head, dir + "/indoor_heading.png");
+  save_plot(head, dir + "/" + r.c.name + "_heading.png");
   std::vector<double> cm;
   for (double c : r.clearance) cm.push_back(std::isfinite(c) ? 100.0 * c : std::nan(""));
   LinePlot clear{"Indoor course, skid-steer: footprint clearance to the nearest obstacle", t.s_label,
                  "clearance [cm]", {}};
   clear.series.push_back(make_series("min distance footprint - obstacles", t.s, cm, "blue"));
   clear.series.push_back(make_series("true e_y [cm]", t.s, t.ey, "grey", true));
-  save_plot(clear, dir + "/indoor_clearance.png");
+  save_plot(clear, dir + "/" + r.c.name + "_clearance.png");
 }
 
 void loop_section(std::ostream& md, const std::string& dir, const BenchRun& run) {
@@ -214,13 +214,12 @@ void loop_section(std::ostream& md, const std::string& dir, const BenchRun& run)
   md << "\nPlots per run (error_y.png = Fig. 9/12, heading.png = Fig. 10/13, theta2.png = Fig. 14) in "
         "`loop_<run>/`.\n\n";
   for (const auto& r : run.loops) {
-    if (is_indoor(r.c)) {
-      md << "Indoor course, skid-steer at y_d = " << fmt2(std::abs(r.c.y_d.value_or(1.0)), 1)
-         << " m: the collision bound on the structure's side and θ̃_d clamped to it (Fig. 10), and the "
-            "footprint clearance:\n\n![indoor heading](indoor_heading.png)\n\n![indoor clearance]"
-            "(indoor_clearance.png)\n\n";
-      break;
-    }
+    if (!is_indoor(r.c)) continue;
+    md << "Indoor course, skid-steer at y_d = " << fmt2(std::abs(r.c.y_d.value_or(1.0)), 1) << " m"
+       << (r.c.true_state ? ", controller fed the TRUE state (perception bypassed)" : ", with perception")
+       << ": θ̃, θ̃_d and the collision bound on the structure's side (Fig. 10), and the footprint clearance:\n\n"
+       << "![" << r.c.name << " heading](" << r.c.name << "_heading.png)\n\n![" << r.c.name << " clearance]("
+       << r.c.name << "_clearance.png)\n\n";
   }
   for (const auto& r : run.loops) {
     if (r.c.kind == control::RobotKind::FourWheelSteering && !is_straight(r.c) && !is_indoor(r.c)) {
@@ -230,6 +229,27 @@ void loop_section(std::ostream& md, const std::string& dir, const BenchRun& run)
       break;
     }
   }
+}
+
+void corner_section(std::ostream& md, const std::string& dir, const BenchRun& run) {
+  if (run.corners.empty()) return;
+  md << "## The collision bound at an inside corner (controller alone, exact state)\n\n"
+     << "control-sim's `corner` path (a 90° turn that closes in ahead of the robot), 1 m/s, start 0.5 m "
+        "further out than y_d. Clearance: footprint corners (front at L1, rear axle, ±T) to Γ.\n\n"
+     << "| run | y_d [m] | corner radius [m] | bound active [steps / m] | min clearance [cm] |\n|---|---|---|---|---|\n";
+  for (const auto& c : run.corners) {
+    md << "| " << c.name << " | " << fmt2(c.y_d) << " | " << fmt2(c.radius, 1) << " | " << c.clamp_steps << " / "
+       << fmt2(c.clamp_distance, 1) << " | " << fmt2(100 * c.min_clearance, 1) << " |\n";
+    LinePlot head{"Inside corner, " + std::string(control::to_string(c.kind)) +
+                      ": headings and the collision bound (paper Fig. 10)",
+                  c.traces.s_label, "angle [deg]", {}};
+    head.series.push_back(make_series("theta", c.traces.s, c.traces.theta, "blue"));
+    head.series.push_back(make_series("theta_d (clamped)", c.traces.s, c.traces.theta_d, "magenta"));
+    head.series.push_back(make_series("collision bound, structure side", c.traces.s, c.bound_deg, "red"));
+    save_plot(head, dir + "/" + c.name + "_heading.png");
+  }
+  for (const auto& c : run.corners) md << "\n![" << c.name << "](" << c.name << "_heading.png)\n";
+  md << '\n';
 }
 
 }  // namespace
@@ -285,6 +305,7 @@ void write_bench_report(const std::string& dir, const BenchRun& run) {
   }
   md << '\n';
   loop_section(md, dir, run);
+  corner_section(md, dir, run);
   accuracy_section(md, dir, run);
   timing_section(md, dir, run);
   check(md, file);

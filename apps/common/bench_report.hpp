@@ -22,6 +22,7 @@ struct BenchRun {
   double wall_seconds = 0.0;
   std::vector<ScenarioAccuracy> accuracy;
   std::vector<LoopResult> loops;
+  std::vector<CornerResult> corners;
 };
 
 // The machine the numbers come from: "<CPU model> (N cores online)".

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "common/clearance.hpp"
+#include "edgetrack/data/closed_loop.hpp"
 #include "edgetrack/control/config.hpp"
 
 namespace edgetrack::apps {
@@ -130,6 +131,39 @@ LoopResult run_loop(const LoopCase& c, const perception::TrackerConfig& tracker,
   }
   r.steps = log.size();
   r.summary = summarize(log, r.settling);
+  return r;
+}
+
+CornerResult run_corner(control::RobotKind kind, double y_d, double radius) {
+  CornerResult r;
+  r.kind = kind;
+  r.y_d = y_d;
+  r.radius = radius;
+  r.name = std::string("corner-") + control::to_string(kind);
+  data::RobotModel model = data::robot_preset(kind);
+  model.controller.y_d = y_d;
+  model.controller.v_desired = 1.0;
+  const control::Side side = control::structure_side(y_d);
+  data::PathOptions po;
+  po.radius = radius;
+  const data::Path2 path = data::reference_path(data::PathKind::Corner, side, po);
+  data::ClosedLoopOptions loop;
+  loop.y0 = y_d + std::copysign(0.5, y_d);  // control-sim's default start
+  const auto log = data::run_closed_loop(path, model, data::sim_config(model), loop);
+  r.steps = log.size();
+  r.min_clearance = std::numeric_limits<double>::infinity();
+  r.traces.s_label = "s [m]";
+  for (std::size_t i = 0; i < log.size(); ++i) {
+    const auto& l = log[i];
+    const auto& d = l.diagnostics;
+    r.traces.add(l.truth.s, l.truth.y - y_d, l.truth.theta, d.theta_d, d.theta_col_left, d.theta_col_right, d.theta2);
+    r.bound_deg.push_back(control::rad2deg(y_d > 0.0 ? d.theta_col_right : d.theta_col_left));
+    r.min_clearance = std::min(r.min_clearance, l.clearance);
+    if (d.clamp != 0) {
+      ++r.clamp_steps;
+      if (i > 0) r.clamp_distance += l.truth.s - log[i - 1].truth.s;
+    }
+  }
   return r;
 }
 

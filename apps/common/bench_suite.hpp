@@ -72,4 +72,19 @@ struct LoopResult {
 // Runs the closed loop to the end. Throws std::invalid_argument on a bad case.
 LoopResult run_loop(const LoopCase& c, const perception::TrackerConfig& tracker, const ProgressFn& progress);
 
+// The controller alone (exact Frenet state, control-sim's loop) on an inside
+// corner: the structure closes in ahead, as at the paper's points B and C,
+// and the collision bound (Eq. 25-27) must hold the front off it (Fig. 10).
+struct CornerResult {
+  std::string name;
+  control::RobotKind kind = control::RobotKind::FourWheelSteering;
+  double y_d = 0.0, radius = 0.0;  // m
+  std::size_t steps = 0, clamp_steps = 0;
+  double clamp_distance = 0.0;     // m of s with the bound active
+  double min_clearance = 0.0;      // m, footprint corners to Γ
+  PaperTraces traces;
+  std::vector<double> bound_deg;   // the bound on the structure's side
+};
+CornerResult run_corner(control::RobotKind kind, double y_d, double radius);
+
 }  // namespace edgetrack::apps
