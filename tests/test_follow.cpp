@@ -7,6 +7,7 @@
 #include <cmath>
 #include <ostream>
 
+#include "common/bench_suite.hpp"
 #include "common/follow_loop.hpp"
 #include "edgetrack/control/config.hpp"
 
@@ -95,6 +96,23 @@ TEST(Follow, RejectsAYdWhoseSignDisagreesWithTheWorld) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("--y-d"), std::string::npos) << e.what();
   }
+}
+
+// --true-state: the controller alone on the indoor course (side switches,
+// the door block's rounded corner, the circle of shelf legs) must go round
+// it without touching anything, whatever perception sees.
+TEST(Follow, TrueStateGoesRoundTheIndoorCourse) {
+  LoopCase c;
+  c.name = "indoor-truestate";
+  c.world = "indoor";
+  c.kind = control::RobotKind::SkidSteer;
+  c.y_d = 1.0;
+  c.true_state = true;
+  const LoopResult r = run_loop(c, perception::TrackerConfig{}, nullptr);
+  EXPECT_EQ(r.summary.final_status, FollowStatus::Tracking);
+  EXPECT_GT(r.summary.distance, 20.0) << "the course is about 25 m";
+  EXPECT_LT(r.summary.max_ey, 0.05);
+  EXPECT_GT(r.min_clearance, 0.3) << "closest obstacle at s = " << r.min_clearance_s;
 }
 
 }  // namespace

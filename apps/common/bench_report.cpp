@@ -154,14 +154,14 @@ void indoor_plots(const std::string& dir, const LoopResult& r) {
                 "angle [deg]", {}};
   head.series.push_back(make_series("theta", t.s, t.theta, "blue"));
   head.series.push_back(make_series("theta_d (clamped)", t.s, t.theta_d, "magenta"));
-  head.series.push_back(make_series("collision bound, structure side", t.s, r.bound_active_side_deg, "red"));
+  head.series.push_back(make_series("theta_col, structure side", t.s, r.bound_active_side_deg, "red"));
   save_plot(head, dir + "/" + r.c.name + "_heading.png");
   std::vector<double> cm;
   for (double c : r.clearance) cm.push_back(std::isfinite(c) ? 100.0 * c : std::nan(""));
   LinePlot clear{"Indoor course, skid-steer: footprint clearance to the nearest obstacle", t.s_label,
                  "clearance [cm]", {}};
-  clear.series.push_back(make_series("min distance footprint - obstacles", t.s, cm, "blue"));
-  clear.series.push_back(make_series("true e_y [cm]", t.s, t.ey, "grey", true));
+  clear.series.push_back(make_series("clearance", t.s, cm, "blue"));
+  clear.series.push_back(make_series("true e_y", t.s, t.ey, "grey", true));
   save_plot(clear, dir + "/" + r.c.name + "_clearance.png");
 }
 
@@ -245,7 +245,7 @@ void corner_section(std::ostream& md, const std::string& dir, const BenchRun& ru
                   c.traces.s_label, "angle [deg]", {}};
     head.series.push_back(make_series("theta", c.traces.s, c.traces.theta, "blue"));
     head.series.push_back(make_series("theta_d (clamped)", c.traces.s, c.traces.theta_d, "magenta"));
-    head.series.push_back(make_series("collision bound, structure side", c.traces.s, c.bound_deg, "red"));
+    head.series.push_back(make_series("theta_col, structure side", c.traces.s, c.bound_deg, "red"));
     save_plot(head, dir + "/" + c.name + "_heading.png");
   }
   for (const auto& c : run.corners) md << "\n![" << c.name << "](" << c.name << "_heading.png)\n";
