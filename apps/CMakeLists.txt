@@ -25,4 +25,7 @@ target_link_libraries(edgetrack PRIVATE edgetrack_app_common CLI11::CLI11 spdlog
 target_include_directories(edgetrack SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(edgetrack PRIVATE edgetrack::world edgetrack::dataset opencv_core opencv_imgproc opencv_videoio opencv_highgui opencv_imgcodecs)
 edgetrack_set_warnings(edgetrack)
+# Recorded data (issue 6): import and regress.
+target_sources(edgetrack PRIVATE cmd_import.cpp cmd_regress.cpp common/regress.cpp)
+target_link_libraries(edgetrack PRIVATE edgetrack::import yaml-cpp)
 install(TARGETS edgetrack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -3,6 +3,7 @@
 // The estimate never reads groundtruth.csv, truth_poses.csv or truth_edge.csv.
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <map>
 
 #include <spdlog/spdlog.h>
@@ -64,7 +65,7 @@ void write_csv(const std::string& file, const std::vector<EdgeEstimate>& est) {
   os.precision(10);
   os << "stamp,valid,s,y,theta,curvature,confidence\n";
   for (const auto& e : est) {
-    os << e.stamp << ',' << (e.valid ? 1 : 0) << ',';
+    os << std::setprecision(16) << e.stamp << std::setprecision(10) << ',' << (e.valid ? 1 : 0) << ',';  // epoch stamps
     if (e.valid) {
       os << e.state.s << ',' << e.state.y << ',' << e.state.theta << ',' << e.state.curvature << ','
          << e.confidence << '\n';

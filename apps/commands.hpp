@@ -10,6 +10,8 @@ void register_view(CLI::App& app);
 void register_robot_config(CLI::App& app);
 void register_scan2edge(CLI::App& app);
 void register_follow(CLI::App& app);
+void register_import(CLI::App& app);
+void register_regress(CLI::App& app);
 
 inline void register_commands(CLI::App& app) {
   register_control_sim(app);
@@ -18,6 +20,8 @@ inline void register_commands(CLI::App& app) {
   register_view(app);
   register_scan2edge(app);
   register_follow(app);
+  register_import(app);
+  register_regress(app);
 }
 
 }  // namespace edgetrack::apps

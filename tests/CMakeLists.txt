@@ -65,3 +65,17 @@ target_link_libraries(test_follow PRIVATE edgetrack_app_common)
 
 edgetrack_add_test(test_tracker_config test_tracker_config.cpp)
 target_link_libraries(test_tracker_config PRIVATE edgetrack_app_common)
+
+# Recorded data (issue 6): the importer (writes bags with rosbag_storage, so it
+# links the ROS interface target), the golden comparison, and `edgetrack regress`
+# over tests/data/regress.yaml (synthetic recordings + the real ones in place).
+if(TARGET edgetrack)
+  edgetrack_add_test(test_import test_import.cpp)
+  target_link_libraries(test_import PRIVATE edgetrack::import edgetrack_ros)
+  target_compile_definitions(test_import PRIVATE EDGETRACK_BIN="$<TARGET_FILE:edgetrack>")
+  add_dependencies(test_import edgetrack)
+  edgetrack_add_test(test_regress test_regress.cpp ${CMAKE_SOURCE_DIR}/apps/common/regress.cpp)
+  target_include_directories(test_regress PRIVATE ${CMAKE_SOURCE_DIR}/apps)
+  add_test(NAME regress_recorded COMMAND edgetrack regress WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(regress_recorded PROPERTIES TIMEOUT 600)
+endif()

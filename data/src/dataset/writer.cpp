@@ -22,8 +22,20 @@ std::ofstream open(const std::string& dir, const char* name, const char* header)
 
 double z(double v) { return v + 0.0; }  // prints -0 as 0
 
+// Stamps get 16 significant digits: recorded stamps are seconds since 1970
+// (~1.5e9), where the 10 digits of the other fields would round to 1 s.
+struct Stamp {
+  double v;
+};
+std::ostream& operator<<(std::ostream& os, Stamp s) {
+  const auto old = os.precision(16);
+  os << s.v;
+  os.precision(old);
+  return os;
+}
+
 void pose_line(std::ofstream& os, double stamp, const Pose3& p) {
-  os << stamp << ',' << z(p.x) << ',' << z(p.y) << ',' << z(p.z) << ',' << z(p.roll) << ','
+  os << Stamp{stamp} << ',' << z(p.x) << ',' << z(p.y) << ',' << z(p.z) << ',' << z(p.roll) << ','
      << z(p.pitch) << ',' << z(p.yaw) << '\n';
 }
 
@@ -71,7 +83,7 @@ void DatasetWriter::add(double stamp, const Pose3& odom, const std::vector<Eigen
   if (groundtruth) {
     if (!files_->gt.is_open())
       files_->gt = open(dir_, "groundtruth.csv", "stamp,s,y,theta,curvature");
-    files_->gt << stamp << ',';
+    files_->gt << Stamp{stamp} << ',';
     if (const auto& st = groundtruth->state) {
       files_->gt << st->s << ',' << st->y << ',' << st->theta << ',' << st->curvature << '\n';
     } else {

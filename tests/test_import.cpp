@@ -1,0 +1,426 @@
+// edgetrack import: every format imports with known answers, bad input gives
+// the documented errors (file/topic, message index, field), and the issue's
+// Done-when command works on the real bag. Bags with known content are written
+// here with rosbag_storage itself (the writer side of the library we read with).
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nav_msgs/Odometry.h>
+#include <rosbag/bag.h>
+#include <sensor_msgs/LaserScan.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <tf2_msgs/TFMessage.h>
+
+#include "edgetrack/data/dataset.hpp"
+#include "edgetrack/import/importer.hpp"
+#include "edgetrack/import/sources.hpp"
+
+namespace fs = std::filesystem;
+using edgetrack::importer::ImportError;
+using edgetrack::importer::ImportOptions;
+using ::testing::HasSubstr;
+namespace im = edgetrack::importer;
+namespace data = edgetrack::data;
+
+namespace {
+
+const fs::path kReal = fs::path(EDGETRACK_SOURCE_DIR) / "../shared/data/real";
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("edgetrack_import_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// The message of the ImportError thrown by f (fails the test if none is thrown).
+template <typename F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const ImportError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no ImportError thrown";
+  return {};
+}
+
+sensor_msgs::LaserScan laser(double stamp, std::vector<float> ranges) {
+  sensor_msgs::LaserScan m;
+  m.header.stamp = ros::Time(stamp);
+  m.header.frame_id = "laser";
+  m.angle_min = -1.0f;
+  m.angle_increment = 0.5f;
+  m.angle_max = m.angle_min + m.angle_increment * static_cast<float>(ranges.size() - 1);
+  m.range_min = 0.1f;
+  m.range_max = 10.0f;
+  m.ranges = std::move(ranges);
+  return m;
+}
+
+nav_msgs::Odometry odom(double stamp, double x, double yaw) {
+  nav_msgs::Odometry m;
+  m.header.stamp = ros::Time(stamp);
+  m.header.frame_id = "odom";
+  m.child_frame_id = "base_link";
+  m.pose.pose.position.x = x;
+  m.pose.pose.orientation.z = std::sin(yaw / 2);
+  m.pose.pose.orientation.w = std::cos(yaw / 2);
+  return m;
+}
+
+sensor_msgs::PointCloud2 cloud(double stamp, const std::vector<Eigen::Vector3f>& pts) {
+  sensor_msgs::PointCloud2 m;
+  m.header.stamp = ros::Time(stamp);
+  m.height = 1;
+  m.width = static_cast<std::uint32_t>(pts.size());
+  m.point_step = 16;  // x y z + 4 bytes of intensity
+  m.row_step = m.point_step * m.width;
+  for (const char* n : {"x", "y", "z", "intensity"}) {
+    sensor_msgs::PointField f;
+    f.name = n;
+    f.offset = static_cast<std::uint32_t>(4 * m.fields.size());
+    f.datatype = sensor_msgs::PointField::FLOAT32;
+    f.count = 1;
+    m.fields.push_back(f);
+  }
+  m.data.resize(m.row_step);
+  for (std::size_t i = 0; i < pts.size(); ++i) std::memcpy(&m.data[16 * i], pts[i].data(), 12);
+  return m;
+}
+
+// Rows of a dataset's poses as read back by our validating reader.
+data::Dataset read_back(const fs::path& dir) { return data::read_dataset(dir.string()); }
+
+}  // namespace
+
+// --- LaserScan -> points ---------------------------------------------------
+
+TEST(LaserScanToPoints, BearingsAndDroppedBeams) {
+  im::LaserScanFields s;
+  s.angle_min = static_cast<float>(-M_PI / 2);
+  s.angle_increment = static_cast<float>(M_PI / 2);
+  s.angle_max = static_cast<float>(M_PI / 2);
+  s.range_min = 0.2f;
+  s.range_max = 5.0f;
+  s.ranges = {2.0f, 1.0f, 3.0f};
+  im::BeamStats st;
+  auto p = im::laserscan_to_points(s, "t", {}, &st);
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_NEAR(p[0].y(), -2.0, 1e-6);  // right
+  EXPECT_NEAR(p[1].x(), 1.0, 1e-6);   // ahead
+  EXPECT_NEAR(p[2].y(), 3.0, 1e-6);   // left
+  s.ranges = {NAN, INFINITY, 0.1f, 6.0f};  // no return, no return, below range_min, above range_max
+  s.angle_max = s.angle_min + 3 * s.angle_increment;
+  st = {};
+  p = im::laserscan_to_points(s, "t", {}, &st);
+  EXPECT_TRUE(p.empty());
+  EXPECT_EQ(st.non_finite, 2u);
+  EXPECT_EQ(st.out_of_range, 2u);
+  s.ranges = {1.0f, 4.0f, 2.0f, 3.0f};  // user limit on top of the message's
+  EXPECT_EQ(im::laserscan_to_points(s, "t", {0.0, 2.5}).size(), 2u);
+}
+
+TEST(LaserScanToPoints, MalformedHeadersNameTheField) {
+  im::LaserScanFields s;
+  s.angle_min = -1.0f;
+  s.angle_max = 1.0f;
+  s.angle_increment = 0.0f;
+  s.range_max = 10.0f;
+  s.ranges = {1.0f, 1.0f, 1.0f};
+  EXPECT_THAT(error_of([&] { im::laserscan_to_points(s, "bag: topic /scan, message 3"); }),
+              HasSubstr("bag: topic /scan, message 3: field 'angle_increment'"));
+  s.angle_increment = 1.0f;
+  s.range_min = 20.0f;
+  EXPECT_THAT(error_of([&] { im::laserscan_to_points(s, "w"); }), HasSubstr("field 'range_min'"));
+  s.range_min = 0.0f;
+  s.angle_max = 20.0f;  // 21 beams implied, 3 given
+  EXPECT_THAT(error_of([&] { im::laserscan_to_points(s, "w"); }), HasSubstr("field 'ranges' has 3 beams"));
+  s.angle_max = NAN;
+  EXPECT_THAT(error_of([&] { im::laserscan_to_points(s, "w"); }), HasSubstr("field 'angle_max'"));
+}
+
+// --- PointCloud2 -> points ---------------------------------------------------
+
+TEST(PointCloud2ToPoints, Float32AndFloat64BothByteOrders) {
+  // Two points, x y z as FLOAT64 big-endian at offsets 8, 16, 0 (any order).
+  im::PointCloud2View c;
+  c.height = 1;
+  c.width = 2;
+  c.point_step = 24;
+  c.row_step = 48;
+  c.is_bigendian = true;
+  c.fields = {{"z", 0, 8, 1}, {"x", 8, 8, 1}, {"y", 16, 8, 1}};
+  std::vector<std::uint8_t> buf(48);
+  auto put = [&](std::size_t at, double v) {
+    std::uint8_t b[8];
+    std::memcpy(b, &v, 8);
+    for (int i = 0; i < 8; ++i) buf[at + static_cast<std::size_t>(i)] = b[7 - i];  // host is little-endian
+  };
+  put(0, 3.0), put(8, 1.0), put(16, 2.0);   // (1, 2, 3)
+  put(24, 0.0), put(32, 0.0), put(40, 0.0);  // no return
+  c.data = buf.data();
+  c.size = buf.size();
+  im::BeamStats st;
+  const auto p = im::pointcloud2_to_points(c, "w", {}, &st);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_FLOAT_EQ(p[0].x(), 1.0f);
+  EXPECT_FLOAT_EQ(p[0].y(), 2.0f);
+  EXPECT_FLOAT_EQ(p[0].z(), 3.0f);
+  EXPECT_EQ(st.out_of_range, 1u);
+}
+
+TEST(PointCloud2ToPoints, MalformedCloudsNameTheField) {
+  const auto m = cloud(1.0, {{1, 2, 3}, {4, 5, 6}});
+  im::PointCloud2View c;
+  c.height = m.height, c.width = m.width, c.point_step = m.point_step, c.row_step = m.row_step;
+  for (const auto& f : m.fields) c.fields.push_back({f.name, f.offset, f.datatype, f.count});
+  c.data = m.data.data();
+  c.size = m.data.size();
+  EXPECT_EQ(im::pointcloud2_to_points(c, "w").size(), 2u);
+  c.size = 20;  // truncated data
+  EXPECT_THAT(error_of([&] { im::pointcloud2_to_points(c, "w"); }), HasSubstr("field 'data' holds 20 bytes"));
+  c.size = m.data.size();
+  c.fields[2].name = "intensity_z";  // no z
+  EXPECT_THAT(error_of([&] { im::pointcloud2_to_points(c, "w"); }), HasSubstr("field 'fields.z' is missing"));
+  c.fields[2].name = "z";
+  c.fields[2].datatype = 2;  // UINT8
+  EXPECT_THAT(error_of([&] { im::pointcloud2_to_points(c, "w"); }), HasSubstr("field 'fields.z' has datatype 2"));
+  c.fields[2].datatype = 7;
+  c.fields[2].offset = 14;  // 14 + 4 > point_step 16
+  EXPECT_THAT(error_of([&] { im::pointcloud2_to_points(c, "w"); }), HasSubstr("lies outside point_step"));
+}
+
+// --- JSON range/bearing ------------------------------------------------------
+
+TEST(JsonScan, KnownPointsNullIsNoReturn) {
+  const auto s = im::parse_json_scan(R"({"ranges": [1.0, null, 2.0, 0.05], "bearings": [0, 0.1, 1.5707963267948966, 3],
+                                         "range_min": 0.1, "stamp": 12.5})",
+                                     "a.json");
+  ASSERT_EQ(s.points.size(), 2u);
+  EXPECT_NEAR(s.points[0].x(), 1.0, 1e-6);
+  EXPECT_NEAR(s.points[1].y(), 2.0, 1e-6);
+  EXPECT_EQ(s.stats.non_finite, 1u);
+  EXPECT_EQ(s.stats.out_of_range, 1u);
+  EXPECT_TRUE(s.has_stamp);
+  EXPECT_DOUBLE_EQ(s.stamp, 12.5);
+}
+
+TEST(JsonScan, MalformedInputNamesFileAndField) {
+  EXPECT_THAT(error_of([] { im::parse_json_scan(R"({"ranges": [1, 2], "bearings": [0]})", "a.json"); }),
+              HasSubstr("a.json: field 'ranges' has 2 elements, 'bearings' has 1"));
+  EXPECT_THAT(error_of([] { im::parse_json_scan(R"({"ranges": [1]})", "a.json"); }),
+              HasSubstr("field 'bearings' is missing"));
+  EXPECT_THAT(error_of([] { im::parse_json_scan(R"({"ranges": [1, "x"], "bearings": [0, 1]})", "a.json"); }),
+              HasSubstr("field 'ranges[1]' is not a number"));
+  EXPECT_THAT(error_of([] { im::parse_json_scan(R"({"ranges": [1], "bearings": [null]})", "a.json"); }),
+              HasSubstr("field 'bearings[0]' is not finite"));
+  EXPECT_THAT(error_of([] { im::parse_json_scan(R"({"ranges": [1, 2], "bear)", "a.json"); }),
+              HasSubstr("a.json: not valid JSON"));
+  EXPECT_THAT(error_of([] { im::parse_json_scan("[1, 2]", "a.json"); }), HasSubstr("expected an object"));
+}
+
+// --- bags with known content -----------------------------------------------
+
+TEST(ImportBag, LaserScanWithOdometryInterpolatesPoses) {
+  const fs::path dir = temp_dir("odom");
+  const std::string bag_path = (dir / "a.bag").string();
+  {
+    rosbag::Bag bag(bag_path, rosbag::bagmode::Write);
+    for (int k = 0; k <= 10; ++k) bag.write("/odom", ros::Time(10.0 + 0.1 * k), odom(10.0 + 0.1 * k, 0.1 * k, 0.05 * k));
+    bag.write("/scan", ros::Time(10.25), laser(10.25, {1.0f, NAN, 2.0f, 3.0f, 20.0f}));
+    bag.write("/scan", ros::Time(10.55), laser(10.55, {1.0f, 1.0f, 1.0f, 1.0f, 1.0f}));
+    bag.write("/scan", ros::Time(10.55), laser(10.55, {1.0f, 1.0f, 1.0f, 1.0f, 1.0f}));  // repeated stamp
+    bag.write("/scan", ros::Time(12.0), laser(12.0, {1.0f, 1.0f, 1.0f, 1.0f, 1.0f}));  // after the odometry
+  }
+  ImportOptions o;
+  o.side = edgetrack::control::Side::Right;
+  o.sensor_pose = {0.3, 0.0, 0.2, 0.0, 0.0, 0.0};
+  const auto sum = im::import_recording(bag_path, (dir / "out").string(), o);
+  EXPECT_EQ(sum.scans_written, 2u);
+  EXPECT_EQ(sum.dropped_stamp, 1u);
+  EXPECT_EQ(sum.dropped_no_odometry, 1u);
+  EXPECT_EQ(sum.beams.non_finite, 1u);
+  EXPECT_EQ(sum.beams.out_of_range, 1u);
+  EXPECT_THAT(sum.odometry_source, HasSubstr("/odom"));
+  const auto d = read_back(dir / "out");
+  EXPECT_TRUE(d.meta.odometry);
+  EXPECT_EQ(d.meta.sensor, data::SensorKind::Lidar2D);
+  EXPECT_EQ(d.meta.side, edgetrack::control::Side::Right);
+  EXPECT_DOUBLE_EQ(d.meta.y_d, 1.5);
+  EXPECT_DOUBLE_EQ(d.meta.sensor_pose.x, 0.3);
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_NEAR(d.poses[0].stamp, 10.25, 1e-9);
+  EXPECT_NEAR(d.poses[0].pose.x, 0.25, 1e-9);     // halfway between 0.2 and 0.3
+  EXPECT_NEAR(d.poses[0].pose.yaw, 0.125, 1e-9);  // slerp halfway between 0.10 and 0.15
+  EXPECT_NEAR(d.poses[1].pose.x, 0.55, 1e-9);
+  EXPECT_EQ(data::read_scan(d.scan_path(0)).size(), 3u);
+}
+
+TEST(ImportBag, TfGivesPosesAndPointCloud2GivesA3dDataset) {
+  const fs::path dir = temp_dir("tf");
+  const std::string bag_path = (dir / "b.bag").string();
+  {
+    rosbag::Bag bag(bag_path, rosbag::bagmode::Write);
+    for (int k = 0; k <= 4; ++k) {
+      tf2_msgs::TFMessage tf;
+      geometry_msgs::TransformStamped t;
+      t.header.stamp = ros::Time(1.0 + k);
+      t.header.frame_id = "odom";
+      t.child_frame_id = "base_link";
+      t.transform.translation.y = 2.0 * k;
+      t.transform.rotation.w = 1.0;
+      tf.transforms.push_back(t);
+      t.child_frame_id = "wheel";  // ignored
+      tf.transforms.push_back(t);
+      bag.write("/tf", t.header.stamp, tf);
+    }
+    bag.write("/points", ros::Time(2.5), cloud(2.5, {{1, 0, 0}, {0, 0, 0}, {NAN, 1, 1}, {2, 2, 2}}));
+  }
+  const auto sum = im::import_recording(bag_path, (dir / "out").string(), ImportOptions{});
+  EXPECT_EQ(sum.sensor, data::SensorKind::Lidar3D);
+  EXPECT_EQ(sum.beams.kept, 2u);
+  const auto d = read_back(dir / "out");
+  EXPECT_TRUE(d.meta.odometry);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_NEAR(d.poses[0].pose.y, 3.0, 1e-9);
+  EXPECT_EQ(d.meta.sensor, data::SensorKind::Lidar3D);
+}
+
+TEST(ImportBag, ErrorsNameTopicMessageAndField) {
+  const fs::path dir = temp_dir("bad");
+  const std::string bag_path = (dir / "c.bag").string();
+  {
+    rosbag::Bag bag(bag_path, rosbag::bagmode::Write);
+    bag.write("/scan", ros::Time(1.0), laser(1.0, {1.0f, 1.0f, 1.0f}));
+    auto bad = laser(1.1, {1.0f, 1.0f, 1.0f});
+    bad.angle_increment = 0.0f;
+    bag.write("/scan", ros::Time(1.1), bad);
+    bag.write("/odom", ros::Time(1.0), odom(1.0, 0.0, 0.0));
+  }
+  ImportOptions o;
+  o.scan_topic = "/front_scan";
+  EXPECT_THAT(error_of([&] { im::import_recording(bag_path, (dir / "o1").string(), o); }),
+              HasSubstr("c.bag: topic /front_scan is not in the bag; topics: /odom (nav_msgs/Odometry), /scan"));
+  o.scan_topic = "/odom";
+  EXPECT_THAT(error_of([&] { im::import_recording(bag_path, (dir / "o2").string(), o); }),
+              HasSubstr("topic /odom carries nav_msgs/Odometry, not sensor_msgs/LaserScan"));
+  o.scan_topic = "/scan";
+  o.odom_topic = "/odom";
+  EXPECT_THAT(error_of([&] { im::import_recording(bag_path, (dir / "o3").string(), o); }),
+              HasSubstr("c.bag: topic /scan, message 1: field 'angle_increment'"));
+}
+
+TEST(ImportBag, TruncatedAndNonBagFilesAreErrorsNotCrashes) {
+  const fs::path dir = temp_dir("trunc");
+  const fs::path src = kReal / "ros-bags/scans_demo.bag";
+  ASSERT_TRUE(fs::exists(src)) << src;
+  std::ifstream in(src, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const std::size_t keep : {bytes.size() / 2, std::size_t{4000}, std::size_t{13}}) {
+    const fs::path cut = dir / ("cut" + std::to_string(keep) + ".bag");
+    std::ofstream(cut, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(keep));
+    EXPECT_THAT(error_of([&] { im::import_recording(cut.string(), (dir / ("o" + std::to_string(keep))).string(), {}); }),
+                HasSubstr(cut.string()))
+        << keep;
+  }
+  const fs::path text = dir / "text.bag";
+  std::ofstream(text) << "not a bag\n";
+  EXPECT_THAT(error_of([&] { im::import_recording(text.string(), (dir / "ot").string(), {}); }),
+              HasSubstr("not a readable ROS 1 bag"));
+}
+
+// --- the real recordings -----------------------------------------------------
+
+TEST(ImportReal, ScansDemoBagFrontScanWithoutOdometry) {
+  const fs::path dir = temp_dir("demo");
+  ImportOptions o;
+  o.scan_topic = "/front_scan";
+  std::size_t calls = 0, total = 0;
+  const auto sum = im::import_recording((kReal / "ros-bags/scans_demo.bag").string(), (dir / "w").string(), o,
+                                        [&](std::size_t, std::size_t t) { ++calls, total = t; });
+  EXPECT_EQ(sum.scans_written + sum.dropped_stamp, 331u);  // README: 331 scans on /front_scan
+  EXPECT_EQ(calls, 331u);
+  EXPECT_EQ(total, 331u);
+  const auto d = read_back(dir / "w");
+  EXPECT_FALSE(d.meta.odometry);
+  for (const auto& p : d.poses) EXPECT_EQ(p.pose.x, 0.0);
+  const auto pts = data::read_scan(d.scan_path(0));
+  EXPECT_GT(pts.size(), 300u);
+  EXPECT_LE(pts.size(), 726u);  // 726 beams
+  for (const auto& p : pts) ASSERT_TRUE(p.allFinite());
+}
+
+TEST(ImportReal, OrchardPcdFileAndFolder) {
+  const fs::path dir = temp_dir("pcd");
+  auto sum = im::import_recording((kReal / "orchard-ouster/orchard_colored.pcd").string(), (dir / "one").string(), {});
+  EXPECT_EQ(sum.scans_written, 1u);
+  EXPECT_EQ(sum.sensor, data::SensorKind::Lidar3D);
+  EXPECT_EQ(sum.beams.kept, 65536u - 17673u);  // README: 17,673 points are (0,0,0), no return
+  sum = im::import_recording((kReal / "orchard-ouster").string(), (dir / "both").string(), {});
+  EXPECT_EQ(sum.scans_written, 2u);
+  const auto d = read_back(dir / "both");
+  EXPECT_FALSE(d.meta.odometry);
+  EXPECT_EQ(d.meta.sensor, data::SensorKind::Lidar3D);
+  EXPECT_NEAR(d.poses[1].stamp - d.poses[0].stamp, 0.1, 1e-12);
+}
+
+TEST(ImportReal, LaserLineExtractionJsonFolder) {
+  const fs::path dir = temp_dir("json");
+  ImportOptions o;
+  o.limits.min = 0.15;  // README: ranges under 0.15 m are self-hits
+  const auto sum = im::import_recording((kReal / "laser-line-extraction").string(), (dir / "j").string(), o);
+  EXPECT_EQ(sum.format, im::SourceFormat::JsonFolder);
+  EXPECT_EQ(sum.scans_written, 6u);
+  EXPECT_EQ(sum.beams.kept + sum.beams.out_of_range + sum.beams.non_finite, 6u * 541u);
+  EXPECT_GT(sum.beams.out_of_range, 0u);
+  EXPECT_EQ(read_back(dir / "j").meta.sensor, data::SensorKind::Lidar2D);
+}
+
+TEST(ImportFormat, UnknownAndEmptySourcesAreErrors) {
+  const fs::path dir = temp_dir("fmt");
+  EXPECT_THAT(error_of([&] { im::detect_format((dir / "nope.bag").string()); }), HasSubstr("no such file"));
+  std::ofstream(dir / "a.txt") << "x";
+  EXPECT_THAT(error_of([&] { im::detect_format((dir / "a.txt").string()); }), HasSubstr("unknown format"));
+  EXPECT_THAT(error_of([&] { im::detect_format(dir.string()); }), HasSubstr("neither .pcd nor .json"));
+  std::ofstream(dir / "bad.json") << R"({"ranges": [1, 2, 3], "bearings": [0, 1]})";
+  EXPECT_THAT(error_of([&] { im::import_recording((dir / "bad.json").string(), (dir / "o").string(), {}); }),
+              HasSubstr("bad.json: field 'ranges' has 3 elements"));
+}
+
+// --- the issue's Done-when, through the command line ---------------------------
+
+namespace {
+int sh(const std::string& cmd) {
+  const int status = std::system((cmd + " > /dev/null 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+}  // namespace
+
+TEST(ImportCli, DoneWhenImportThenScan2edge) {
+  const fs::path dir = temp_dir("cli");
+  const std::string bin = EDGETRACK_BIN;
+  ASSERT_EQ(sh(bin + " import " + (kReal / "ros-bags/scans_demo.bag").string() + " --scan-topic /front_scan --out " +
+               (dir / "w").string()),
+            0);
+  ASSERT_EQ(sh(bin + " scan2edge " + (dir / "w").string() + " --out " + (dir / "w.csv").string()), 0);
+  std::ifstream in(dir / "w.csv");
+  std::string line;
+  std::size_t rows = 0;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("stamp,valid,s,y,theta,curvature", 0), 0u);
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, read_back(dir / "w").size());
+  EXPECT_NE(sh(bin + " import " + (kReal / "ros-bags/scans_demo.bag").string() + " --scan-topic /nope --out " +
+               (dir / "x").string()),
+            0);
+  EXPECT_EQ(sh(bin + " import --help"), 0);
+}
