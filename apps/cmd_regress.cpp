@@ -200,8 +200,8 @@ int run(const RegressOptions& o) {
                                 mm(cmp.max_dds), result));
     spdlog::info("regress: {}: {}", c.name, result);
   }
-  std::printf("\n| case | scans | valid (golden -> now) | flips / allowed | max |dy| [mm] | rms dy [mm] | "
-              "max |dtheta| [deg] | max |dc| [1/m] | max |d(ds)| [mm] | result |\n|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("\n| case | scans | valid (golden -> now) | flips / allowed | max dy [mm] | rms dy [mm] | "
+              "max dtheta [deg] | max dc [1/m] | max d(ds) [mm] | result |\n|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& l : table) std::printf("%s\n", l.c_str());
   std::fflush(stdout);
   if (!o.keep) fs::remove_all(tmp);

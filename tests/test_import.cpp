@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -423,4 +424,35 @@ TEST(ImportCli, DoneWhenImportThenScan2edge) {
                (dir / "x").string()),
             0);
   EXPECT_EQ(sh(bin + " import --help"), 0);
+}
+
+// `edgetrack regress` end to end on the foreign dataset: a golden moved by
+// 1 cm on one scan is a regression (exit 1), --update repairs it (exit 0).
+TEST(RegressCli, CatchesAMovedGoldenAndUpdateRewritesIt) {
+  const fs::path dir = temp_dir("regress");
+  const fs::path src = fs::path(EDGETRACK_SOURCE_DIR) / "tests/data";
+  const std::string bin = EDGETRACK_BIN;
+  const std::string args = " regress foreign-wall-2d --manifest " + (src / "regress.yaml").string() + " --golden-dir " +
+                           dir.string();
+  {
+    std::ifstream in(src / "golden/foreign-wall-2d.csv");
+    std::ofstream out(dir / "foreign-wall-2d.csv");
+    std::string line;
+    for (int n = 0; std::getline(in, line); ++n) {
+      if (n == 20) {  // a valid row: stamp,1,s,y,...; move y by 1 cm
+        std::vector<std::string> f;
+        std::stringstream ss(line);
+        for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
+        ASSERT_EQ(f.at(1), "1");
+        f[3] = std::to_string(std::stod(f[3]) + 0.01);
+        line.clear();
+        for (std::size_t i = 0; i < f.size(); ++i) line += (i ? "," : "") + f[i];
+      }
+      out << line << '\n';
+    }
+  }
+  EXPECT_EQ(sh(bin + args), 1);
+  EXPECT_EQ(sh(bin + args + " --update"), 0);
+  EXPECT_EQ(sh(bin + args), 0);
+  EXPECT_EQ(sh(bin + " regress --manifest " + (dir / "none.yaml").string()), 1);  // nothing to run is an error
 }

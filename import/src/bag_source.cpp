@@ -208,7 +208,7 @@ void read_bag(const std::string& path, const ImportOptions& options, ScanSink& s
   try {
     bag.open(path, rosbag::bagmode::Read);
   } catch (const std::exception& e) {
-    throw ImportError(path + ": not a readable ROS 1 bag (" + e.what() + ")");
+    throw ImportError(path + ": not a readable ROS 1 bag (truncated, unindexed or not a bag; rosbag reindex repairs an unindexed one): " + e.what());
   }
   try {
     read_open_bag(bag, file, options, sink);
