@@ -3,6 +3,8 @@
 // import/ (edgetrack_import); this file only fills ImportOptions and reports.
 #include <spdlog/spdlog.h>
 
+#include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "commands.hpp"

@@ -9,6 +9,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -158,9 +159,24 @@ void run_scan2edge(const fs::path& dataset, const fs::path& csv, const std::stri
 
 std::string mm(double v) { return fmt::format("{:.2f}", 1000.0 * v); }
 
+// The temporary imports and outputs, removed on every exit path unless kept.
+struct TempDir {
+  fs::path path;
+  bool keep = false;
+  ~TempDir() {
+    std::error_code ec;
+    if (keep) {
+      spdlog::info("regress: kept {}", path.string());
+    } else {
+      fs::remove_all(path, ec);
+    }
+  }
+};
+
 int run(const RegressOptions& o) {
   const std::vector<Case> cases = select(o);
-  const fs::path tmp = fs::temp_directory_path() / fmt::format("edgetrack_regress_{}", getpid());
+  const TempDir scratch{fs::temp_directory_path() / fmt::format("edgetrack_regress_{}", getpid()), o.keep};
+  const fs::path& tmp = scratch.path;
   fs::remove_all(tmp);
   fs::create_directories(tmp);
   if (o.update) fs::create_directories(o.golden_dir);
@@ -204,7 +220,6 @@ int run(const RegressOptions& o) {
               "max dtheta [deg] | max dc [1/m] | max d(ds) [mm] | result |\n|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& l : table) std::printf("%s\n", l.c_str());
   std::fflush(stdout);
-  if (!o.keep) fs::remove_all(tmp);
   if (o.update) {
     spdlog::info("regress: goldens rewritten in {}; review with git diff and commit them", o.golden_dir);
     return 0;

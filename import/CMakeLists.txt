@@ -10,6 +10,18 @@ set(EDGETRACK_ROS_LIBS
   rosbag_storage rostime roscpp_serialization cpp_common console_bridge
   class_loader rcpputils rcutils ament_index_cpp)
 
+# A missing package fails here, naming the fix, not at link time.
+foreach(lib ${EDGETRACK_ROS_LIBS})
+  find_library(EDGETRACK_ROS_LIB_${lib} ${lib})
+  if(NOT EDGETRACK_ROS_LIB_${lib})
+    message(FATAL_ERROR "lib${lib} not found: run scripts/setup.sh (Debian 12 ROS 1 bag storage packages, docs/real_data.md)")
+  endif()
+endforeach()
+find_path(EDGETRACK_ROSBAG_INCLUDE rosbag/bag.h)
+if(NOT EDGETRACK_ROSBAG_INCLUDE)
+  message(FATAL_ERROR "rosbag/bag.h not found: run scripts/setup.sh (librosbag-storage-dev)")
+endif()
+
 # ROS 1 bag storage as one interface target (SYSTEM: ROS's warnings are not
 # ours); linked by the bag reader and by tests/test_import.cpp, which writes bags.
 add_library(edgetrack_ros INTERFACE)

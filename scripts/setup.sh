@@ -8,6 +8,8 @@ PACKAGES=(
   libeigen3-dev libpcl-dev libopencv-dev liboctomap-dev libcgal-dev
   libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  # ROS 1 bag storage for `edgetrack import` (import/, docs/real_data.md)
+  librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev libtf2-msgs-dev pluginlib-dev librcpputils-dev
 )
 
 missing=()

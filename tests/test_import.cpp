@@ -318,6 +318,7 @@ TEST(ImportBag, ErrorsNameTopicMessageAndField) {
   o.odom_topic = "/odom";
   EXPECT_THAT(error_of([&] { im::import_recording(bag_path, (dir / "o3").string(), o); }),
               HasSubstr("c.bag: topic /scan, message 1: field 'angle_increment'"));
+  EXPECT_FALSE(fs::exists(dir / "o3"));  // message 0 was written: a failed import removes what it made
 }
 
 TEST(ImportBag, TruncatedAndNonBagFilesAreErrorsNotCrashes) {
@@ -337,6 +338,20 @@ TEST(ImportBag, TruncatedAndNonBagFilesAreErrorsNotCrashes) {
   std::ofstream(text) << "not a bag\n";
   EXPECT_THAT(error_of([&] { im::import_recording(text.string(), (dir / "ot").string(), {}); }),
               HasSubstr("not a readable ROS 1 bag"));
+}
+
+TEST(ImportBag, ShortPointCloud2DataNamesTheMessage) {
+  const fs::path dir = temp_dir("cloud");
+  const std::string bag_path = (dir / "d.bag").string();
+  {
+    rosbag::Bag bag(bag_path, rosbag::bagmode::Write);
+    bag.write("/points", ros::Time(1.0), cloud(1.0, {{1, 2, 3}, {4, 5, 6}}));
+    auto bad = cloud(2.0, {{1, 2, 3}, {4, 5, 6}});
+    bad.data.resize(20);  // 2 points of 16 bytes announced, 20 bytes sent
+    bag.write("/points", ros::Time(2.0), bad);
+  }
+  EXPECT_THAT(error_of([&] { im::import_recording(bag_path, (dir / "o").string(), {}); }),
+              HasSubstr("d.bag: topic /points, message 1: field 'data' holds 20 bytes, height x row_step needs 32"));
 }
 
 // --- the real recordings -----------------------------------------------------

@@ -5,6 +5,8 @@
 #include "edgetrack/import/importer.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 
@@ -30,6 +32,15 @@ std::vector<std::string> files_with(const std::string& dir, const std::string& e
   return out;
 }
 
+double y_d_of(const ImportOptions& o) {
+  const double y_d = o.y_d.value_or(o.side == control::Side::Right ? 1.5 : -1.5);
+  if (!std::isfinite(y_d) || y_d == 0.0 || (y_d > 0.0) != (o.side == control::Side::Right)) {
+    throw std::invalid_argument("y_d " + std::to_string(y_d) + " disagrees with side " + control::to_string(o.side) +
+                                " (y_d > 0 means the structure is on the right)");
+  }
+  return y_d;
+}
+
 class DatasetSink : public ScanSink {
  public:
   DatasetSink(std::string out, const ImportOptions& o, ImportSummary& summary, const ProgressFn& progress)
@@ -41,11 +52,7 @@ class DatasetSink : public ScanSink {
     meta.sensor = info.sensor;
     meta.sensor_pose = o_.sensor_pose;
     meta.side = o_.side;
-    meta.y_d = o_.y_d.value_or(o_.side == control::Side::Right ? 1.5 : -1.5);
-    if (meta.y_d == 0.0 || (meta.y_d > 0.0) != (o_.side == control::Side::Right)) {
-      throw std::invalid_argument("--y-d " + std::to_string(meta.y_d) + " disagrees with --side " +
-                                  control::to_string(o_.side) + " (y_d > 0 means the structure is on the right)");
-    }
+    meta.y_d = y_d_of(o_);
     meta.odometry = info.odometry;
     meta.description = "imported by edgetrack import from " + info.detail +
                        (info.odometry ? "; poses: " + info.odometry_source : "; no odometry: constant poses");
@@ -128,17 +135,26 @@ SourceFormat detect_format(const std::string& src) {
 ImportSummary import_recording(const std::string& src, const std::string& out, const ImportOptions& options,
                                const ProgressFn& progress) {
   if (!(options.period > 0.0)) throw std::invalid_argument("period must be > 0");
+  y_d_of(options);  // a configuration error before anything is read
   ImportSummary summary;
   summary.format = detect_format(src);
-  DatasetSink sink(out, options, summary, progress);
-  switch (summary.format) {
-    case SourceFormat::Bag: read_bag(src, options, sink); break;
-    case SourceFormat::PcdFile: read_pcd_files({src}, options, sink); break;
-    case SourceFormat::PcdFolder: read_pcd_files(files_with(src, ".pcd"), options, sink); break;
-    case SourceFormat::JsonFile: read_json_files({src}, options, sink); break;
-    case SourceFormat::JsonFolder: read_json_files(files_with(src, ".json"), options, sink); break;
+  // A failed import leaves no half-written dataset behind (when it made `out`).
+  const bool existed = fs::exists(out);
+  try {
+    DatasetSink sink(out, options, summary, progress);
+    switch (summary.format) {
+      case SourceFormat::Bag: read_bag(src, options, sink); break;
+      case SourceFormat::PcdFile: read_pcd_files({src}, options, sink); break;
+      case SourceFormat::PcdFolder: read_pcd_files(files_with(src, ".pcd"), options, sink); break;
+      case SourceFormat::JsonFile: read_json_files({src}, options, sink); break;
+      case SourceFormat::JsonFolder: read_json_files(files_with(src, ".json"), options, sink); break;
+    }
+    sink.close();
+  } catch (...) {
+    std::error_code ec;
+    if (!existed) fs::remove_all(out, ec);
+    throw;
   }
-  sink.close();
   return summary;
 }
 
