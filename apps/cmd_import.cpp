@@ -65,6 +65,7 @@ void run(ImportCliOptions o) {
                s.odometry_source.empty() ? "no odometry: constant poses, odometry: false" : "poses from " + s.odometry_source);
   spdlog::info("import: beams/points kept {}, dropped {} non-finite, {} out of range", s.beams.kept,
                s.beams.non_finite, s.beams.out_of_range);
+  spdlog::info("import: sensor pose in base from {}", s.sensor_pose_source);
   if (s.dropped_stamp) spdlog::warn("import: dropped {} scans whose stamp was not after the previous one", s.dropped_stamp);
   if (s.dropped_no_odometry) {
     spdlog::warn("import: dropped {} scans outside the odometry's time span", s.dropped_no_odometry);
@@ -101,7 +102,8 @@ void register_import(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--y-d", o->y_d, "Desired signed lateral distance, m (default 1.5 m towards --side; > 0: right)");
   cmd->add_option("--sensor-pose", o->sensor_pose,
-                  "Sensor in base: x,y,z,roll,pitch,yaw (m, rad; default 0,0,0,0,0,0)");
+                  "Sensor in base: x,y,z,roll,pitch,yaw (m, rad; default: a bag's /tf_static "
+                  "--base-frame -> the scan's frame, else 0,0,0,0,0,0)");
   cmd->add_option("--sensor", o->sensor, "2d | 3d (default: from the message type / file kind)")
       ->check(CLI::IsMember({"2d", "3d"}));
   cmd->add_option("--min-range", o->lib.limits.min, "Drop returns closer than this, m (on top of range_min)")

@@ -72,7 +72,7 @@ importer::ImportOptions read_import(const YAML::Node& n, const std::string& mani
   if (n["max_range"]) o.limits.max = n["max_range"].as<double>();
   if (const YAML::Node p = n["sensor_pose"]) {
     if (!p.IsSequence() || p.size() != 6) bad(manifest, p, "sensor_pose must be [x, y, z, roll, pitch, yaw] (m, rad)");
-    o.sensor_pose = {p[0].as<double>(), p[1].as<double>(), p[2].as<double>(),
+    o.sensor_pose = data::Pose3{p[0].as<double>(), p[1].as<double>(), p[2].as<double>(),
                      p[3].as<double>(), p[4].as<double>(), p[5].as<double>()};
   }
   return o;

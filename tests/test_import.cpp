@@ -244,7 +244,7 @@ TEST(ImportBag, LaserScanWithOdometryInterpolatesPoses) {
   }
   ImportOptions o;
   o.side = edgetrack::control::Side::Right;
-  o.sensor_pose = {0.3, 0.0, 0.2, 0.0, 0.0, 0.0};
+  o.sensor_pose = data::Pose3{0.3, 0.0, 0.2, 0.0, 0.0, 0.0};
   const auto sum = im::import_recording(bag_path, (dir / "out").string(), o);
   EXPECT_EQ(sum.scans_written, 2u);
   EXPECT_EQ(sum.dropped_stamp, 1u);
@@ -284,7 +284,19 @@ TEST(ImportBag, TfGivesPosesAndPointCloud2GivesA3dDataset) {
       tf.transforms.push_back(t);
       bag.write("/tf", t.header.stamp, tf);
     }
-    bag.write("/points", ros::Time(2.5), cloud(2.5, {{1, 0, 0}, {0, 0, 0}, {NAN, 1, 1}, {2, 2, 2}}));
+    // The mounting: base_link -> mount (0.5 m ahead) -> laser (0.2 m up, turned 90 deg left).
+    tf2_msgs::TFMessage st;
+    geometry_msgs::TransformStamped a, b;
+    a.header.frame_id = "base_link", a.child_frame_id = "mount";
+    a.transform.translation.x = 0.5, a.transform.rotation.w = 1.0;
+    b.header.frame_id = "mount", b.child_frame_id = "laser";
+    b.transform.translation.z = 0.2;
+    b.transform.rotation.z = std::sin(M_PI / 4), b.transform.rotation.w = std::cos(M_PI / 4);
+    st.transforms = {b, a};
+    bag.write("/tf_static", ros::Time(1.0), st);
+    auto c = cloud(2.5, {{1, 0, 0}, {0, 0, 0}, {NAN, 1, 1}, {2, 2, 2}});
+    c.header.frame_id = "laser";
+    bag.write("/points", ros::Time(2.5), c);
   }
   const auto sum = im::import_recording(bag_path, (dir / "out").string(), ImportOptions{});
   EXPECT_EQ(sum.sensor, data::SensorKind::Lidar3D);
@@ -293,6 +305,10 @@ TEST(ImportBag, TfGivesPosesAndPointCloud2GivesA3dDataset) {
   EXPECT_TRUE(d.meta.odometry);
   ASSERT_EQ(d.size(), 1u);
   EXPECT_NEAR(d.poses[0].pose.y, 3.0, 1e-9);
+  EXPECT_THAT(sum.sensor_pose_source, HasSubstr("/tf_static base_link -> laser"));
+  EXPECT_NEAR(d.meta.sensor_pose.x, 0.5, 1e-9);
+  EXPECT_NEAR(d.meta.sensor_pose.z, 0.2, 1e-9);
+  EXPECT_NEAR(d.meta.sensor_pose.yaw, M_PI / 2, 1e-9);
   EXPECT_EQ(d.meta.sensor, data::SensorKind::Lidar3D);
 }
 

@@ -17,6 +17,7 @@
 
 #include "edgetrack/import/sources.hpp"
 #include "pose_track.hpp"
+#include <optional>
 
 namespace edgetrack::importer {
 namespace {
@@ -139,6 +140,46 @@ PoseTrack read_tf(rosbag::Bag& bag, const std::string& file, const std::string& 
   return track;
 }
 
+// base_frame -> `frame` composed along the /tf_static tree (child -> parent
+// links), or nullopt when the chain does not reach base_frame.
+std::optional<data::Pose3> static_mount(rosbag::Bag& bag, const std::string& file, const std::string& frame,
+                                        const ImportOptions& o) {
+  auto strip = [](const std::string& f) { return !f.empty() && f[0] == '/' ? f.substr(1) : f; };
+  std::map<std::string, std::pair<std::string, Eigen::Isometry3d>> parent;  // child -> (parent, parent_T_child)
+  rosbag::View view(bag, rosbag::TopicQuery("/tf_static"));
+  std::size_t i = 0;
+  for (const rosbag::MessageInstance& m : view) {
+    const std::string w = where(file, "/tf_static", i++);
+    const auto msg = instantiate<tf2_msgs::TFMessage>(m, w);
+    for (const auto& t : msg->transforms) {
+      const auto& tr = t.transform.translation;
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      T.linear() = quaternion(t.transform.rotation, w, "transforms.transform.rotation").toRotationMatrix();
+      T.translation() = vec(tr.x, tr.y, tr.z, w, "transforms.transform.translation");
+      parent[strip(t.child_frame_id)] = {strip(t.header.frame_id), T};
+    }
+  }
+  Eigen::Isometry3d base_T = Eigen::Isometry3d::Identity();
+  std::string f = strip(frame);
+  for (std::size_t depth = 0; f != o.base_frame; ++depth) {
+    const auto it = parent.find(f);
+    if (it == parent.end() || depth > 64) return std::nullopt;  // no chain (or a cycle)
+    base_T = it->second.second * base_T;
+    f = it->second.first;
+  }
+  return to_pose(base_T.translation(), Eigen::Quaterniond(base_T.linear()));
+}
+
+// The header.frame_id of the first scan message ("" when there is none).
+std::string first_frame(rosbag::View& view, bool is_cloud, const std::string& file, const std::string& topic) {
+  for (const rosbag::MessageInstance& m : view) {
+    const std::string w = where(file, topic, 0);
+    return is_cloud ? instantiate<sensor_msgs::PointCloud2>(m, w)->header.frame_id
+                    : instantiate<sensor_msgs::LaserScan>(m, w)->header.frame_id;
+  }
+  return {};
+}
+
 RecordedScan from_laserscan(const sensor_msgs::LaserScan& msg, const rosbag::MessageInstance& m,
                             const std::string& w, const ImportOptions& o) {
   LaserScanFields f{msg.angle_min, msg.angle_max, msg.angle_increment, msg.range_min, msg.range_max, msg.ranges};
@@ -188,6 +229,11 @@ void read_open_bag(rosbag::Bag& bag, const std::string& file, const ImportOption
   info.detail = "topic " + scan_topic + " (" + topics.at(scan_topic) + ") of " + std::filesystem::path(file).filename().string();
   rosbag::View view(bag, rosbag::TopicQuery(scan_topic));
   info.expected = view.size();
+  if (!o.sensor_pose && topics.count("/tf_static") && topics.at("/tf_static") == kTf) {
+    const std::string frame = first_frame(view, is_cloud, file, scan_topic);
+    info.sensor_pose = static_mount(bag, file, frame, o);
+    if (info.sensor_pose) info.sensor_pose_source = "/tf_static " + o.base_frame + " -> " + frame;
+  }
   sink.begin(info);
 
   std::size_t i = 0;

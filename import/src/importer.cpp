@@ -50,7 +50,15 @@ class DatasetSink : public ScanSink {
     info_ = info;
     data::DatasetMeta meta;
     meta.sensor = info.sensor;
-    meta.sensor_pose = o_.sensor_pose;
+    if (o_.sensor_pose) {
+      meta.sensor_pose = *o_.sensor_pose;
+      summary_.sensor_pose_source = "--sensor-pose";
+    } else if (info.sensor_pose) {
+      meta.sensor_pose = *info.sensor_pose;
+      summary_.sensor_pose_source = info.sensor_pose_source;
+    } else {
+      summary_.sensor_pose_source = "identity (no --sensor-pose, no /tf_static)";
+    }
     meta.side = o_.side;
     meta.y_d = y_d_of(o_);
     meta.odometry = info.odometry;

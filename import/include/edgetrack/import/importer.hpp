@@ -27,7 +27,9 @@ struct ImportOptions {
   std::string base_frame = "base_link";  // bag, tf fallback: child frame
   bool use_tf = true;              // bag: without an Odometry topic, take odom->base from /tf
   std::optional<data::SensorKind> sensor;  // default: 2d for LaserScan/JSON, 3d for PointCloud2/PCD
-  data::Pose3 sensor_pose{};       // base -> sensor
+  // base -> sensor; empty: a bag's /tf_static chain base_frame -> the scan's
+  // header.frame_id when there is one, else identity.
+  std::optional<data::Pose3> sensor_pose;
   control::Side side = control::Side::Left;
   std::optional<double> y_d;       // default: 1.5 m towards `side` (signed as ARCHITECTURE.md)
   RangeLimits limits{};            // on top of each message's own limits
@@ -39,6 +41,7 @@ struct ImportSummary {
   SourceFormat format = SourceFormat::Bag;
   std::string source_detail;       // e.g. "topic /front_scan (sensor_msgs/LaserScan)"
   std::string odometry_source;     // "" when none
+  std::string sensor_pose_source;  // "--sensor-pose", "/tf_static base_link -> laser" or "identity"
   data::SensorKind sensor = data::SensorKind::Lidar2D;
   std::size_t scans_written = 0;
   std::size_t dropped_stamp = 0;        // stamp not after the previous scan's

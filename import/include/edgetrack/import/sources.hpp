@@ -24,6 +24,8 @@ struct SourceInfo {
   std::string detail;           // what is read, for meta.yaml's description
   std::string odometry_source;  // e.g. "nav_msgs/Odometry on /odom"
   std::size_t expected = 0;     // number of scans, 0 when unknown
+  std::optional<data::Pose3> sensor_pose;  // base -> sensor when the recording says (bag: /tf_static)
+  std::string sensor_pose_source;
 };
 
 struct RecordedScan {
