@@ -29,6 +29,7 @@ struct RegressOptions {
   std::string golden_dir = "tests/data/golden";
   bool update = false;
   bool keep = false;
+  std::string config;  // perception YAML for the cases that name none
 };
 
 struct Case {
@@ -191,7 +192,7 @@ int run(const RegressOptions& o) {
     }
     const fs::path csv = tmp / c.name / "scan2edge.csv";
     fs::create_directories(csv.parent_path());
-    run_scan2edge(dataset, csv, c.config, tmp / c.name / "scan2edge.log");
+    run_scan2edge(dataset, csv, c.config.empty() ? o.config : c.config, tmp / c.name / "scan2edge.log");
     const fs::path golden = fs::path(o.golden_dir) / (c.name + ".csv");
     const auto now = read_edge_csv(csv.string());
     std::string result;
@@ -244,6 +245,8 @@ void register_regress(CLI::App& app) {
   cmd->add_option("--manifest", o->manifest, "Cases: sources, import options, tolerances")->capture_default_str();
   cmd->add_option("--golden-dir", o->golden_dir, "Golden CSV directory (<case>.csv)")->capture_default_str();
   cmd->add_flag("--update", o->update, "Rewrite the golden files from this run");
+  cmd->add_option("--config", o->config, "Perception YAML for every case without its own (try a change before committing it)")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--keep", o->keep, "Keep the temporary imports and outputs (path in the log)");
   cmd->callback([o]() {
     const int rc = run(*o);
