@@ -25,6 +25,11 @@ cases:
     scan_topic: /front_scan
     side: right
     y_d: 2.8
+  - name: real-scans-demo-rear    # the same robot's rear scanner: wall ~2.7 m on the left
+    import: ../../../shared/data/real/ros-bags/scans_demo.bag
+    scan_topic: /rear_scan
+    side: left
+    y_d: -2.7
   - name: real-room-demo          # scanner moving and turning in a small room, no odometry
     import: ../../../shared/data/real/ros-bags/room_demo.bag
     scan_topic: /scan
