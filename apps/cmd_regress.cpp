@@ -34,14 +34,16 @@ struct RegressOptions {
 
 struct Case {
   std::string name;
-  fs::path source;          // a dataset directory, or a recording to import
+  fs::path source;  // a dataset directory, or a recording to import
   bool is_dataset = false;
   importer::ImportOptions import;
-  std::string config;       // perception YAML for scan2edge ("" = defaults)
+  std::string config;  // perception YAML for scan2edge ("" = defaults)
   Tolerances tol;
 };
 
-bool is_dataset_dir(const fs::path& p) { return fs::is_directory(p) && fs::exists(p / "meta.yaml"); }
+bool is_dataset_dir(const fs::path& p) {
+  return fs::is_directory(p) && fs::exists(p / "meta.yaml");
+}
 
 [[noreturn]] void bad(const std::string& manifest, const YAML::Node& n, const std::string& why) {
   throw std::runtime_error(manifest + ":" + std::to_string(n.Mark().line + 1) + ": " + why);
@@ -72,9 +74,10 @@ importer::ImportOptions read_import(const YAML::Node& n, const std::string& mani
   if (n["min_range"]) o.limits.min = n["min_range"].as<double>();
   if (n["max_range"]) o.limits.max = n["max_range"].as<double>();
   if (const YAML::Node p = n["sensor_pose"]) {
-    if (!p.IsSequence() || p.size() != 6) bad(manifest, p, "sensor_pose must be [x, y, z, roll, pitch, yaw] (m, rad)");
+    if (!p.IsSequence() || p.size() != 6)
+      bad(manifest, p, "sensor_pose must be [x, y, z, roll, pitch, yaw] (m, rad)");
     o.sensor_pose = data::Pose3{p[0].as<double>(), p[1].as<double>(), p[2].as<double>(),
-                     p[3].as<double>(), p[4].as<double>(), p[5].as<double>()};
+                                p[3].as<double>(), p[4].as<double>(), p[5].as<double>()};
   }
   return o;
 }
@@ -93,9 +96,12 @@ std::vector<Case> read_manifest(const std::string& file) {
     Case c;
     if (!n["name"]) bad(file, n, "a case needs a name");
     c.name = n["name"].as<std::string>();
-    const bool has_dataset = static_cast<bool>(n["dataset"]), has_import = static_cast<bool>(n["import"]);
-    if (has_dataset == has_import) bad(file, n, "case " + c.name + ": give exactly one of dataset: or import:");
-    c.source = (base / (has_dataset ? n["dataset"] : n["import"]).as<std::string>()).lexically_normal();
+    const bool has_dataset = static_cast<bool>(n["dataset"]),
+               has_import = static_cast<bool>(n["import"]);
+    if (has_dataset == has_import)
+      bad(file, n, "case " + c.name + ": give exactly one of dataset: or import:");
+    c.source =
+        (base / (has_dataset ? n["dataset"] : n["import"]).as<std::string>()).lexically_normal();
     c.is_dataset = has_dataset;
     c.import = read_import(n, file);
     if (n["config"]) c.config = (base / n["config"].as<std::string>()).lexically_normal().string();
@@ -115,12 +121,14 @@ std::vector<Case> select(const RegressOptions& o) {
   }
   std::vector<Case> out;
   for (const auto& d : o.datasets) {
-    const auto it = std::find_if(all.begin(), all.end(), [&](const Case& c) { return c.name == d; });
+    const auto it =
+        std::find_if(all.begin(), all.end(), [&](const Case& c) { return c.name == d; });
     if (it != all.end()) {
       out.push_back(*it);
       continue;
     }
-    if (!fs::exists(d)) throw std::runtime_error(d + ": neither a case of " + o.manifest + " nor a path");
+    if (!fs::exists(d))
+      throw std::runtime_error(d + ": neither a case of " + o.manifest + " nor a path");
     Case c;
     c.source = fs::path(d).lexically_normal();
     c.name = (c.source.has_filename() ? c.source : c.source.parent_path()).stem().string();
@@ -132,8 +140,10 @@ std::vector<Case> select(const RegressOptions& o) {
 
 // Runs `edgetrack scan2edge` (this very executable) so that regress checks
 // exactly what users run; its log goes to `log`.
-void run_scan2edge(const fs::path& dataset, const fs::path& csv, const std::string& config, const fs::path& log) {
-  std::vector<std::string> args = {"edgetrack", "scan2edge", dataset.string(), "--out", csv.string()};
+void run_scan2edge(const fs::path& dataset, const fs::path& csv, const std::string& config,
+                   const fs::path& log) {
+  std::vector<std::string> args = {"edgetrack", "scan2edge", dataset.string(), "--out",
+                                   csv.string()};
   if (!config.empty()) args.insert(args.end(), {"--config", config});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
@@ -176,12 +186,14 @@ struct TempDir {
 
 int run(const RegressOptions& o) {
   const std::vector<Case> cases = select(o);
-  const TempDir scratch{fs::temp_directory_path() / fmt::format("edgetrack_regress_{}", getpid()), o.keep};
+  const TempDir scratch{fs::temp_directory_path() / fmt::format("edgetrack_regress_{}", getpid()),
+                        o.keep};
   const fs::path& tmp = scratch.path;
   fs::remove_all(tmp);
   fs::create_directories(tmp);
   if (o.update) fs::create_directories(o.golden_dir);
-  spdlog::info("regress: {} cases, goldens in {}{}", cases.size(), o.golden_dir, o.update ? " (updating)" : "");
+  spdlog::info("regress: {} cases, goldens in {}{}", cases.size(), o.golden_dir,
+               o.update ? " (updating)" : "");
   std::vector<std::string> table;
   int failures = 0;
   for (const Case& c : cases) {
@@ -192,7 +204,8 @@ int run(const RegressOptions& o) {
     }
     const fs::path csv = tmp / c.name / "scan2edge.csv";
     fs::create_directories(csv.parent_path());
-    run_scan2edge(dataset, csv, c.config.empty() ? o.config : c.config, tmp / c.name / "scan2edge.log");
+    run_scan2edge(dataset, csv, c.config.empty() ? o.config : c.config,
+                  tmp / c.name / "scan2edge.log");
     const fs::path golden = fs::path(o.golden_dir) / (c.name + ".csv");
     const auto now = read_edge_csv(csv.string());
     std::string result;
@@ -211,21 +224,26 @@ int run(const RegressOptions& o) {
     } else if (!cmp.pass) {
       ++failures;
     }
-    table.push_back(fmt::format("| {} | {} | {} -> {} | {} / {} | {} | {} | {:.3f} | {:.4f} | {} | {} |", c.name,
-                                cmp.rows, cmp.golden_valid, cmp.valid, cmp.flips, c.tol.allowed_flips(cmp.rows),
-                                mm(cmp.max_dy), mm(cmp.rms_dy), control::rad2deg(cmp.max_dtheta), cmp.max_dc,
-                                mm(cmp.max_dds), result));
+    table.push_back(fmt::format(
+        "| {} | {} | {} -> {} | {} / {} | {} | {} | {:.3f} | {:.4f} | {} | {} |", c.name, cmp.rows,
+        cmp.golden_valid, cmp.valid, cmp.flips, c.tol.allowed_flips(cmp.rows), mm(cmp.max_dy),
+        mm(cmp.rms_dy), control::rad2deg(cmp.max_dtheta), cmp.max_dc, mm(cmp.max_dds), result));
     spdlog::info("regress: {}: {}", c.name, result);
   }
-  std::printf("\n| case | scans | valid (golden -> now) | flips / allowed | max dy [mm] | rms dy [mm] | "
-              "max dtheta [deg] | max dc [1/m] | max d(ds) [mm] | result |\n|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "\n| case | scans | valid (golden -> now) | flips / allowed | max dy [mm] | rms dy [mm] | "
+      "max dtheta [deg] | max dc [1/m] | max d(ds) [mm] | result "
+      "|\n|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& l : table) std::printf("%s\n", l.c_str());
   std::fflush(stdout);
   if (o.update) {
-    spdlog::info("regress: goldens rewritten in {}; review with git diff and commit them", o.golden_dir);
+    spdlog::info("regress: goldens rewritten in {}; review with git diff and commit them",
+                 o.golden_dir);
     return 0;
   }
-  if (failures) spdlog::error("regress: {} of {} cases regressed (tolerances: docs/real_data.md)", failures, cases.size());
+  if (failures)
+    spdlog::error("regress: {} of {} cases regressed (tolerances: docs/real_data.md)", failures,
+                  cases.size());
   return failures ? 1 : 0;
 }
 
@@ -236,16 +254,22 @@ void register_regress(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "regress",
       "Run scan2edge on recorded datasets and compare with golden CSVs. Each DATASET is a case\n"
-      "name of the manifest, a dataset directory or a recording (imported on the fly); none = every\n"
+      "name of the manifest, a dataset directory or a recording (imported on the fly); none = "
+      "every\n"
       "case of the manifest. Per scan, rows valid in both must agree within |dy| <= 5 mm,\n"
-      "|dtheta| <= 0.2 deg, |dc| <= 0.01 1/m, |d(ds)| <= 5 mm, and the valid flag may flip on at most\n"
+      "|dtheta| <= 0.2 deg, |dc| <= 0.01 1/m, |d(ds)| <= 5 mm, and the valid flag may flip on at "
+      "most\n"
       "max(1, 1 %) of the scans (manifest 'tolerances:' overrides). Prints a table of what moved;\n"
       "exit code 1 on a regression. --update rewrites the goldens (after an intended change).");
   cmd->add_option("datasets", o->datasets, "Case names, dataset directories or recordings");
-  cmd->add_option("--manifest", o->manifest, "Cases: sources, import options, tolerances")->capture_default_str();
-  cmd->add_option("--golden-dir", o->golden_dir, "Golden CSV directory (<case>.csv)")->capture_default_str();
+  cmd->add_option("--manifest", o->manifest, "Cases: sources, import options, tolerances")
+      ->capture_default_str();
+  cmd->add_option("--golden-dir", o->golden_dir, "Golden CSV directory (<case>.csv)")
+      ->capture_default_str();
   cmd->add_flag("--update", o->update, "Rewrite the golden files from this run");
-  cmd->add_option("--config", o->config, "Perception YAML for every case without its own (try a change before committing it)")
+  cmd->add_option(
+         "--config", o->config,
+         "Perception YAML for every case without its own (try a change before committing it)")
       ->check(CLI::ExistingFile);
   cmd->add_flag("--keep", o->keep, "Keep the temporary imports and outputs (path in the log)");
   cmd->callback([o]() {

@@ -2,7 +2,14 @@
 // the documented errors (file/topic, message index, field), and the issue's
 // Done-when command works on the real bag. Bags with known content are written
 // here with rosbag_storage itself (the writer side of the library we read with).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nav_msgs/Odometry.h>
+#include <rosbag/bag.h>
+#include <sensor_msgs/LaserScan.h>
+#include <sensor_msgs/PointCloud2.h>
 #include <sys/wait.h>
+#include <tf2_msgs/TFMessage.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -11,14 +18,6 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-#include <nav_msgs/Odometry.h>
-#include <rosbag/bag.h>
-#include <sensor_msgs/LaserScan.h>
-#include <sensor_msgs/PointCloud2.h>
-#include <tf2_msgs/TFMessage.h>
 
 #include "edgetrack/data/dataset.hpp"
 #include "edgetrack/import/importer.hpp"
@@ -36,7 +35,8 @@ namespace {
 const fs::path kReal = fs::path(EDGETRACK_SOURCE_DIR) / "../shared/data/real";
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("edgetrack_import_" + name + "_" + std::to_string(getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("edgetrack_import_" + name + "_" + std::to_string(getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -116,9 +116,9 @@ TEST(LaserScanToPoints, BearingsAndDroppedBeams) {
   im::BeamStats st;
   auto p = im::laserscan_to_points(s, "t", {}, &st);
   ASSERT_EQ(p.size(), 3u);
-  EXPECT_NEAR(p[0].y(), -2.0, 1e-6);  // right
-  EXPECT_NEAR(p[1].x(), 1.0, 1e-6);   // ahead
-  EXPECT_NEAR(p[2].y(), 3.0, 1e-6);   // left
+  EXPECT_NEAR(p[0].y(), -2.0, 1e-6);       // right
+  EXPECT_NEAR(p[1].x(), 1.0, 1e-6);        // ahead
+  EXPECT_NEAR(p[2].y(), 3.0, 1e-6);        // left
   s.ranges = {NAN, INFINITY, 0.1f, 6.0f};  // no return, no return, below range_min, above range_max
   s.angle_max = s.angle_min + 3 * s.angle_increment;
   st = {};
@@ -144,7 +144,8 @@ TEST(LaserScanToPoints, MalformedHeadersNameTheField) {
   EXPECT_THAT(error_of([&] { im::laserscan_to_points(s, "w"); }), HasSubstr("field 'range_min'"));
   s.range_min = 0.0f;
   s.angle_max = 20.0f;  // 21 beams implied, 3 given
-  EXPECT_THAT(error_of([&] { im::laserscan_to_points(s, "w"); }), HasSubstr("field 'ranges' has 3 beams"));
+  EXPECT_THAT(error_of([&] { im::laserscan_to_points(s, "w"); }),
+              HasSubstr("field 'ranges' has 3 beams"));
   s.angle_max = NAN;
   EXPECT_THAT(error_of([&] { im::laserscan_to_points(s, "w"); }), HasSubstr("field 'angle_max'"));
 }
@@ -164,9 +165,10 @@ TEST(PointCloud2ToPoints, Float32AndFloat64BothByteOrders) {
   auto put = [&](std::size_t at, double v) {
     std::uint8_t b[8];
     std::memcpy(b, &v, 8);
-    for (int i = 0; i < 8; ++i) buf[at + static_cast<std::size_t>(i)] = b[7 - i];  // host is little-endian
+    for (int i = 0; i < 8; ++i)
+      buf[at + static_cast<std::size_t>(i)] = b[7 - i];  // host is little-endian
   };
-  put(0, 3.0), put(8, 1.0), put(16, 2.0);   // (1, 2, 3)
+  put(0, 3.0), put(8, 1.0), put(16, 2.0);    // (1, 2, 3)
   put(24, 0.0), put(32, 0.0), put(40, 0.0);  // no return
   c.data = buf.data();
   c.size = buf.size();
@@ -188,24 +190,29 @@ TEST(PointCloud2ToPoints, MalformedCloudsNameTheField) {
   c.size = m.data.size();
   EXPECT_EQ(im::pointcloud2_to_points(c, "w").size(), 2u);
   c.size = 20;  // truncated data
-  EXPECT_THAT(error_of([&] { im::pointcloud2_to_points(c, "w"); }), HasSubstr("field 'data' holds 20 bytes"));
+  EXPECT_THAT(error_of([&] { im::pointcloud2_to_points(c, "w"); }),
+              HasSubstr("field 'data' holds 20 bytes"));
   c.size = m.data.size();
   c.fields[2].name = "intensity_z";  // no z
-  EXPECT_THAT(error_of([&] { im::pointcloud2_to_points(c, "w"); }), HasSubstr("field 'fields.z' is missing"));
+  EXPECT_THAT(error_of([&] { im::pointcloud2_to_points(c, "w"); }),
+              HasSubstr("field 'fields.z' is missing"));
   c.fields[2].name = "z";
   c.fields[2].datatype = 2;  // UINT8
-  EXPECT_THAT(error_of([&] { im::pointcloud2_to_points(c, "w"); }), HasSubstr("field 'fields.z' has datatype 2"));
+  EXPECT_THAT(error_of([&] { im::pointcloud2_to_points(c, "w"); }),
+              HasSubstr("field 'fields.z' has datatype 2"));
   c.fields[2].datatype = 7;
   c.fields[2].offset = 14;  // 14 + 4 > point_step 16
-  EXPECT_THAT(error_of([&] { im::pointcloud2_to_points(c, "w"); }), HasSubstr("lies outside point_step"));
+  EXPECT_THAT(error_of([&] { im::pointcloud2_to_points(c, "w"); }),
+              HasSubstr("lies outside point_step"));
 }
 
 // --- JSON range/bearing ------------------------------------------------------
 
 TEST(JsonScan, KnownPointsNullIsNoReturn) {
-  const auto s = im::parse_json_scan(R"({"ranges": [1.0, null, 2.0, 0.05], "bearings": [0, 0.1, 1.5707963267948966, 3],
+  const auto s = im::parse_json_scan(
+      R"({"ranges": [1.0, null, 2.0, 0.05], "bearings": [0, 0.1, 1.5707963267948966, 3],
                                          "range_min": 0.1, "stamp": 12.5})",
-                                     "a.json");
+      "a.json");
   ASSERT_EQ(s.points.size(), 2u);
   EXPECT_NEAR(s.points[0].x(), 1.0, 1e-6);
   EXPECT_NEAR(s.points[1].y(), 2.0, 1e-6);
@@ -216,17 +223,22 @@ TEST(JsonScan, KnownPointsNullIsNoReturn) {
 }
 
 TEST(JsonScan, MalformedInputNamesFileAndField) {
-  EXPECT_THAT(error_of([] { im::parse_json_scan(R"({"ranges": [1, 2], "bearings": [0]})", "a.json"); }),
-              HasSubstr("a.json: field 'ranges' has 2 elements, 'bearings' has 1"));
+  EXPECT_THAT(
+      error_of([] { im::parse_json_scan(R"({"ranges": [1, 2], "bearings": [0]})", "a.json"); }),
+      HasSubstr("a.json: field 'ranges' has 2 elements, 'bearings' has 1"));
   EXPECT_THAT(error_of([] { im::parse_json_scan(R"({"ranges": [1]})", "a.json"); }),
               HasSubstr("field 'bearings' is missing"));
-  EXPECT_THAT(error_of([] { im::parse_json_scan(R"({"ranges": [1, "x"], "bearings": [0, 1]})", "a.json"); }),
+  EXPECT_THAT(error_of([] {
+                im::parse_json_scan(R"({"ranges": [1, "x"], "bearings": [0, 1]})", "a.json");
+              }),
               HasSubstr("field 'ranges[1]' is not a number"));
-  EXPECT_THAT(error_of([] { im::parse_json_scan(R"({"ranges": [1], "bearings": [null]})", "a.json"); }),
-              HasSubstr("field 'bearings[0]' is not finite"));
+  EXPECT_THAT(
+      error_of([] { im::parse_json_scan(R"({"ranges": [1], "bearings": [null]})", "a.json"); }),
+      HasSubstr("field 'bearings[0]' is not finite"));
   EXPECT_THAT(error_of([] { im::parse_json_scan(R"({"ranges": [1, 2], "bear)", "a.json"); }),
               HasSubstr("a.json: not valid JSON"));
-  EXPECT_THAT(error_of([] { im::parse_json_scan("[1, 2]", "a.json"); }), HasSubstr("expected an object"));
+  EXPECT_THAT(error_of([] { im::parse_json_scan("[1, 2]", "a.json"); }),
+              HasSubstr("expected an object"));
 }
 
 // --- bags with known content -----------------------------------------------
@@ -236,11 +248,14 @@ TEST(ImportBag, LaserScanWithOdometryInterpolatesPoses) {
   const std::string bag_path = (dir / "a.bag").string();
   {
     rosbag::Bag bag(bag_path, rosbag::bagmode::Write);
-    for (int k = 0; k <= 10; ++k) bag.write("/odom", ros::Time(10.0 + 0.1 * k), odom(10.0 + 0.1 * k, 0.1 * k, 0.05 * k));
+    for (int k = 0; k <= 10; ++k)
+      bag.write("/odom", ros::Time(10.0 + 0.1 * k), odom(10.0 + 0.1 * k, 0.1 * k, 0.05 * k));
     bag.write("/scan", ros::Time(10.25), laser(10.25, {1.0f, NAN, 2.0f, 3.0f, 20.0f}));
     bag.write("/scan", ros::Time(10.55), laser(10.55, {1.0f, 1.0f, 1.0f, 1.0f, 1.0f}));
-    bag.write("/scan", ros::Time(10.55), laser(10.55, {1.0f, 1.0f, 1.0f, 1.0f, 1.0f}));  // repeated stamp
-    bag.write("/scan", ros::Time(12.0), laser(12.0, {1.0f, 1.0f, 1.0f, 1.0f, 1.0f}));  // after the odometry
+    bag.write("/scan", ros::Time(10.55),
+              laser(10.55, {1.0f, 1.0f, 1.0f, 1.0f, 1.0f}));  // repeated stamp
+    bag.write("/scan", ros::Time(12.0),
+              laser(12.0, {1.0f, 1.0f, 1.0f, 1.0f, 1.0f}));  // after the odometry
   }
   ImportOptions o;
   o.side = edgetrack::control::Side::Right;
@@ -325,8 +340,10 @@ TEST(ImportBag, ErrorsNameTopicMessageAndField) {
   }
   ImportOptions o;
   o.scan_topic = "/front_scan";
-  EXPECT_THAT(error_of([&] { im::import_recording(bag_path, (dir / "o1").string(), o); }),
-              HasSubstr("c.bag: topic /front_scan is not in the bag; topics: /odom (nav_msgs/Odometry), /scan"));
+  EXPECT_THAT(
+      error_of([&] { im::import_recording(bag_path, (dir / "o1").string(), o); }),
+      HasSubstr(
+          "c.bag: topic /front_scan is not in the bag; topics: /odom (nav_msgs/Odometry), /scan"));
   o.scan_topic = "/odom";
   EXPECT_THAT(error_of([&] { im::import_recording(bag_path, (dir / "o2").string(), o); }),
               HasSubstr("topic /odom carries nav_msgs/Odometry, not sensor_msgs/LaserScan"));
@@ -334,7 +351,8 @@ TEST(ImportBag, ErrorsNameTopicMessageAndField) {
   o.odom_topic = "/odom";
   EXPECT_THAT(error_of([&] { im::import_recording(bag_path, (dir / "o3").string(), o); }),
               HasSubstr("c.bag: topic /scan, message 1: field 'angle_increment'"));
-  EXPECT_FALSE(fs::exists(dir / "o3"));  // message 0 was written: a failed import removes what it made
+  EXPECT_FALSE(
+      fs::exists(dir / "o3"));  // message 0 was written: a failed import removes what it made
 }
 
 TEST(ImportBag, TruncatedAndNonBagFilesAreErrorsNotCrashes) {
@@ -346,7 +364,10 @@ TEST(ImportBag, TruncatedAndNonBagFilesAreErrorsNotCrashes) {
   for (const std::size_t keep : {bytes.size() / 2, std::size_t{4000}, std::size_t{13}}) {
     const fs::path cut = dir / ("cut" + std::to_string(keep) + ".bag");
     std::ofstream(cut, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(keep));
-    EXPECT_THAT(error_of([&] { im::import_recording(cut.string(), (dir / ("o" + std::to_string(keep))).string(), {}); }),
+    EXPECT_THAT(error_of([&] {
+                  im::import_recording(cut.string(), (dir / ("o" + std::to_string(keep))).string(),
+                                       {});
+                }),
                 HasSubstr(cut.string()))
         << keep;
   }
@@ -367,7 +388,8 @@ TEST(ImportBag, ShortPointCloud2DataNamesTheMessage) {
     bag.write("/points", ros::Time(2.0), bad);
   }
   EXPECT_THAT(error_of([&] { im::import_recording(bag_path, (dir / "o").string(), {}); }),
-              HasSubstr("d.bag: topic /points, message 1: field 'data' holds 20 bytes, height x row_step needs 32"));
+              HasSubstr("d.bag: topic /points, message 1: field 'data' holds 20 bytes, height x "
+                        "row_step needs 32"));
 }
 
 // --- the real recordings -----------------------------------------------------
@@ -377,8 +399,9 @@ TEST(ImportReal, ScansDemoBagFrontScanWithoutOdometry) {
   ImportOptions o;
   o.scan_topic = "/front_scan";
   std::size_t calls = 0, total = 0;
-  const auto sum = im::import_recording((kReal / "ros-bags/scans_demo.bag").string(), (dir / "w").string(), o,
-                                        [&](std::size_t, std::size_t t) { ++calls, total = t; });
+  const auto sum =
+      im::import_recording((kReal / "ros-bags/scans_demo.bag").string(), (dir / "w").string(), o,
+                           [&](std::size_t, std::size_t t) { ++calls, total = t; });
   EXPECT_EQ(sum.scans_written + sum.dropped_stamp, 331u);  // README: 331 scans on /front_scan
   EXPECT_EQ(calls, 331u);
   EXPECT_EQ(total, 331u);
@@ -393,7 +416,8 @@ TEST(ImportReal, ScansDemoBagFrontScanWithoutOdometry) {
 
 TEST(ImportReal, OrchardPcdFileAndFolder) {
   const fs::path dir = temp_dir("pcd");
-  auto sum = im::import_recording((kReal / "orchard-ouster/orchard_colored.pcd").string(), (dir / "one").string(), {});
+  auto sum = im::import_recording((kReal / "orchard-ouster/orchard_colored.pcd").string(),
+                                  (dir / "one").string(), {});
   EXPECT_EQ(sum.scans_written, 1u);
   EXPECT_EQ(sum.sensor, data::SensorKind::Lidar3D);
   EXPECT_EQ(sum.beams.kept, 65536u - 17673u);  // README: 17,673 points are (0,0,0), no return
@@ -409,7 +433,8 @@ TEST(ImportReal, LaserLineExtractionJsonFolder) {
   const fs::path dir = temp_dir("json");
   ImportOptions o;
   o.limits.min = 0.15;  // README: ranges under 0.15 m are self-hits
-  const auto sum = im::import_recording((kReal / "laser-line-extraction").string(), (dir / "j").string(), o);
+  const auto sum =
+      im::import_recording((kReal / "laser-line-extraction").string(), (dir / "j").string(), o);
   EXPECT_EQ(sum.format, im::SourceFormat::JsonFolder);
   EXPECT_EQ(sum.scans_written, 6u);
   EXPECT_EQ(sum.beams.kept + sum.beams.out_of_range + sum.beams.non_finite, 6u * 541u);
@@ -419,12 +444,17 @@ TEST(ImportReal, LaserLineExtractionJsonFolder) {
 
 TEST(ImportFormat, UnknownAndEmptySourcesAreErrors) {
   const fs::path dir = temp_dir("fmt");
-  EXPECT_THAT(error_of([&] { im::detect_format((dir / "nope.bag").string()); }), HasSubstr("no such file"));
+  EXPECT_THAT(error_of([&] { im::detect_format((dir / "nope.bag").string()); }),
+              HasSubstr("no such file"));
   std::ofstream(dir / "a.txt") << "x";
-  EXPECT_THAT(error_of([&] { im::detect_format((dir / "a.txt").string()); }), HasSubstr("unknown format"));
-  EXPECT_THAT(error_of([&] { im::detect_format(dir.string()); }), HasSubstr("neither .pcd nor .json"));
+  EXPECT_THAT(error_of([&] { im::detect_format((dir / "a.txt").string()); }),
+              HasSubstr("unknown format"));
+  EXPECT_THAT(error_of([&] { im::detect_format(dir.string()); }),
+              HasSubstr("neither .pcd nor .json"));
   std::ofstream(dir / "bad.json") << R"({"ranges": [1, 2, 3], "bearings": [0, 1]})";
-  EXPECT_THAT(error_of([&] { im::import_recording((dir / "bad.json").string(), (dir / "o").string(), {}); }),
+  EXPECT_THAT(error_of([&] {
+                im::import_recording((dir / "bad.json").string(), (dir / "o").string(), {});
+              }),
               HasSubstr("bad.json: field 'ranges' has 3 elements"));
 }
 
@@ -440,10 +470,11 @@ int sh(const std::string& cmd) {
 TEST(ImportCli, DoneWhenImportThenScan2edge) {
   const fs::path dir = temp_dir("cli");
   const std::string bin = EDGETRACK_BIN;
-  ASSERT_EQ(sh(bin + " import " + (kReal / "ros-bags/scans_demo.bag").string() + " --scan-topic /front_scan --out " +
-               (dir / "w").string()),
+  ASSERT_EQ(sh(bin + " import " + (kReal / "ros-bags/scans_demo.bag").string() +
+               " --scan-topic /front_scan --out " + (dir / "w").string()),
             0);
-  ASSERT_EQ(sh(bin + " scan2edge " + (dir / "w").string() + " --out " + (dir / "w.csv").string()), 0);
+  ASSERT_EQ(sh(bin + " scan2edge " + (dir / "w").string() + " --out " + (dir / "w.csv").string()),
+            0);
   std::ifstream in(dir / "w.csv");
   std::string line;
   std::size_t rows = 0;
@@ -451,8 +482,8 @@ TEST(ImportCli, DoneWhenImportThenScan2edge) {
   EXPECT_EQ(line.rfind("stamp,valid,s,y,theta,curvature", 0), 0u);
   while (std::getline(in, line)) ++rows;
   EXPECT_EQ(rows, read_back(dir / "w").size());
-  EXPECT_NE(sh(bin + " import " + (kReal / "ros-bags/scans_demo.bag").string() + " --scan-topic /nope --out " +
-               (dir / "x").string()),
+  EXPECT_NE(sh(bin + " import " + (kReal / "ros-bags/scans_demo.bag").string() +
+               " --scan-topic /nope --out " + (dir / "x").string()),
             0);
   EXPECT_EQ(sh(bin + " import --help"), 0);
 }
@@ -463,8 +494,8 @@ TEST(RegressCli, CatchesAMovedGoldenAndUpdateRewritesIt) {
   const fs::path dir = temp_dir("regress");
   const fs::path src = fs::path(EDGETRACK_SOURCE_DIR) / "tests/data";
   const std::string bin = EDGETRACK_BIN;
-  const std::string args = " regress foreign-wall-2d --manifest " + (src / "regress.yaml").string() + " --golden-dir " +
-                           dir.string();
+  const std::string args = " regress foreign-wall-2d --manifest " +
+                           (src / "regress.yaml").string() + " --golden-dir " + dir.string();
   {
     std::ifstream in(src / "golden/foreign-wall-2d.csv");
     std::ofstream out(dir / "foreign-wall-2d.csv");
@@ -485,5 +516,6 @@ TEST(RegressCli, CatchesAMovedGoldenAndUpdateRewritesIt) {
   EXPECT_EQ(sh(bin + args), 1);
   EXPECT_EQ(sh(bin + args + " --update"), 0);
   EXPECT_EQ(sh(bin + args), 0);
-  EXPECT_EQ(sh(bin + " regress --manifest " + (dir / "none.yaml").string()), 1);  // nothing to run is an error
+  EXPECT_EQ(sh(bin + " regress --manifest " + (dir / "none.yaml").string()),
+            1);  // nothing to run is an error
 }

@@ -1,13 +1,12 @@
 // The golden comparison of `edgetrack regress`: what passes, what is a
 // regression, and that the CSV reader enforces the public output format.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "common/regress.hpp"
 
@@ -33,7 +32,7 @@ TEST(RegressCompare, IdenticalAndWithinTolerancePass) {
   EXPECT_TRUE(compare(golden(), golden(), tol).pass);
   auto now = golden();
   for (auto& r : now) r.y += 0.004, r.theta += 0.003;  // 4 mm, 0.17 deg
-  now[5].valid = false;                                  // 2 flips of 200 (1 %) allowed
+  now[5].valid = false;                                // 2 flips of 200 (1 %) allowed
   now[9].valid = false;
   const auto c = compare(golden(), now, tol);
   EXPECT_TRUE(c.pass) << c.reason;
@@ -75,8 +74,10 @@ TEST(RegressCompare, ThetaDifferencesWrap) {
 }
 
 TEST(RegressCsv, ReadsScan2edgeOutputAndRejectsMadeUpNumbers) {
-  const fs::path f = fs::temp_directory_path() / ("edgetrack_regress_csv_" + std::to_string(getpid()) + ".csv");
-  std::ofstream(f) << "stamp,valid,s,y,theta,curvature,confidence\n0.1,1,0.5,1.5,0.01,0,0.9\n0.2,0,,,,,\n";
+  const fs::path f =
+      fs::temp_directory_path() / ("edgetrack_regress_csv_" + std::to_string(getpid()) + ".csv");
+  std::ofstream(f)
+      << "stamp,valid,s,y,theta,curvature,confidence\n0.1,1,0.5,1.5,0.01,0,0.9\n0.2,0,,,,,\n";
   const auto rows = edgetrack::apps::read_edge_csv(f.string());
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_TRUE(rows[0].valid);

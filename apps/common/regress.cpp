@@ -20,7 +20,8 @@ double number(const std::string& cell, const std::string& where, const char* col
     used = 0;
   }
   if (used == 0 || used != cell.size() || !std::isfinite(v)) {
-    throw std::runtime_error(where + ": field '" + col + "' = '" + cell + "' is not a finite number");
+    throw std::runtime_error(where + ": field '" + col + "' = '" + cell +
+                             "' is not a finite number");
   }
   return v;
 }
@@ -50,10 +51,13 @@ std::vector<EdgeRow> read_edge_csv(const std::string& path) {
     for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
     if (!line.empty() && line.back() == ',') f.emplace_back();
     const std::string where = path + ":" + std::to_string(n);
-    if (f.size() < 6) throw std::runtime_error(where + ": " + std::to_string(f.size()) + " fields, need at least 6");
+    if (f.size() < 6)
+      throw std::runtime_error(where + ": " + std::to_string(f.size()) +
+                               " fields, need at least 6");
     EdgeRow r;
     r.stamp = number(f[0], where, kCols[0]);
-    if (f[1] != "0" && f[1] != "1") throw std::runtime_error(where + ": field 'valid' must be 0 or 1");
+    if (f[1] != "0" && f[1] != "1")
+      throw std::runtime_error(where + ": field 'valid' must be 0 or 1");
     r.valid = f[1] == "1";
     if (r.valid) {
       r.s = number(f[2], where, kCols[2]);
@@ -63,7 +67,8 @@ std::vector<EdgeRow> read_edge_csv(const std::string& path) {
     } else {
       for (int c = 2; c < 6; ++c) {
         if (!f[static_cast<std::size_t>(c)].empty()) {
-          throw std::runtime_error(where + ": field '" + kCols[c] + "' must be empty when valid = 0");
+          throw std::runtime_error(where + ": field '" + kCols[c] +
+                                   "' must be empty when valid = 0");
         }
       }
     }
@@ -73,10 +78,12 @@ std::vector<EdgeRow> read_edge_csv(const std::string& path) {
 }
 
 std::size_t Tolerances::allowed_flips(std::size_t rows) const {
-  return std::max(valid_flips, static_cast<std::size_t>(std::floor(valid_flip_fraction * static_cast<double>(rows))));
+  return std::max(valid_flips, static_cast<std::size_t>(
+                                   std::floor(valid_flip_fraction * static_cast<double>(rows))));
 }
 
-Comparison compare(const std::vector<EdgeRow>& golden, const std::vector<EdgeRow>& now, const Tolerances& tol) {
+Comparison compare(const std::vector<EdgeRow>& golden, const std::vector<EdgeRow>& now,
+                   const Tolerances& tol) {
   Comparison c;
   c.rows = now.size();
   c.golden_rows = golden.size();
@@ -89,7 +96,8 @@ Comparison compare(const std::vector<EdgeRow>& golden, const std::vector<EdgeRow
   double sum_dy2 = 0.0;
   for (std::size_t i = 0; i < now.size(); ++i) {
     const EdgeRow &g = golden[i], &r = now[i];
-    if (std::abs(g.stamp - r.stamp) > 1e-5 + 1e-15 * std::abs(g.stamp)) {  // 10 us (epoch stamps too)
+    if (std::abs(g.stamp - r.stamp) >
+        1e-5 + 1e-15 * std::abs(g.stamp)) {  // 10 us (epoch stamps too)
       c.reason = "stamp of row " + std::to_string(i) + " differs";
       return c;
     }
@@ -113,7 +121,8 @@ Comparison compare(const std::vector<EdgeRow>& golden, const std::vector<EdgeRow
   if (c.compared > 0) c.rms_dy = std::sqrt(sum_dy2 / static_cast<double>(c.compared));
   std::vector<std::string> why;
   if (c.flips > tol.allowed_flips(c.rows)) {
-    why.push_back(std::to_string(c.flips) + " valid flips > " + std::to_string(tol.allowed_flips(c.rows)));
+    why.push_back(std::to_string(c.flips) + " valid flips > " +
+                  std::to_string(tol.allowed_flips(c.rows)));
   }
   if (c.max_dy > tol.y) why.push_back("|dy| > tolerance");
   if (c.max_dtheta > tol.theta) why.push_back("|dtheta| > tolerance");

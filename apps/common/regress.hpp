@@ -20,12 +20,12 @@ std::vector<EdgeRow> read_edge_csv(const std::string& path);
 
 // What may move before it counts as a regression (defaults: docs/real_data.md).
 struct Tolerances {
-  std::size_t valid_flips = 1;       // scans whose valid flag changed, allowed in any case...
-  double valid_flip_fraction = 0.01; // ...or this fraction of the scans, whichever is larger
-  double y = 0.005;                  // m, |Δy| on every scan valid in both
+  std::size_t valid_flips = 1;        // scans whose valid flag changed, allowed in any case...
+  double valid_flip_fraction = 0.01;  // ...or this fraction of the scans, whichever is larger
+  double y = 0.005;                   // m, |Δy| on every scan valid in both
   double theta = 0.2 * 3.14159265358979323846 / 180.0;  // rad, |Δθ̃|
-  double curvature = 0.01;           // 1/m, |Δc|
-  double ds = 0.005;                 // m, |Δ(s increment)| between consecutive scans valid in both
+  double curvature = 0.01;                              // 1/m, |Δc|
+  double ds = 0.005;  // m, |Δ(s increment)| between consecutive scans valid in both
   std::size_t allowed_flips(std::size_t rows) const;
 };
 
@@ -42,6 +42,7 @@ struct Comparison {
 
 // Row i of `now` is compared with row i of `golden`; the stamps must agree
 // (1 µs) and the row counts must match, else the comparison fails outright.
-Comparison compare(const std::vector<EdgeRow>& golden, const std::vector<EdgeRow>& now, const Tolerances& tol);
+Comparison compare(const std::vector<EdgeRow>& golden, const std::vector<EdgeRow>& now,
+                   const Tolerances& tol);
 
 }  // namespace edgetrack::apps

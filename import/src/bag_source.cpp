@@ -1,13 +1,6 @@
 // ROS 1 bags through Debian's rosbag_storage. The only file that sees ROS
 // headers. Two passes over the bag: the odometry first (small), then the
 // scans, streamed to the sink one by one.
-#include <algorithm>
-#include <cmath>
-#include <filesystem>
-#include <map>
-#include <set>
-
-#include <Eigen/Geometry>
 #include <nav_msgs/Odometry.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
@@ -15,9 +8,16 @@
 #include <sensor_msgs/PointCloud2.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <set>
+
 #include "edgetrack/import/sources.hpp"
 #include "pose_track.hpp"
-#include <optional>
 
 namespace edgetrack::importer {
 namespace {
@@ -38,7 +38,8 @@ std::map<std::string, std::string> topics_of(rosbag::Bag& bag, const std::string
   for (const rosbag::ConnectionInfo* c : all.getConnections()) {
     const auto [it, fresh] = out.emplace(c->topic, c->datatype);
     if (!fresh && it->second != c->datatype) {
-      throw ImportError(file + ": topic " + c->topic + " carries both " + it->second + " and " + c->datatype);
+      throw ImportError(file + ": topic " + c->topic + " carries both " + it->second + " and " +
+                        c->datatype);
     }
   }
   return out;
@@ -52,10 +53,12 @@ std::string list(const std::map<std::string, std::string>& topics) {
 
 // The topic to read: the one asked for (checked), or the only one of the types.
 std::string choose(const std::map<std::string, std::string>& topics, const std::string& asked,
-                   const std::set<std::string>& types, const char* what, const std::string& file, bool required) {
+                   const std::set<std::string>& types, const char* what, const std::string& file,
+                   bool required) {
   if (!asked.empty()) {
     const auto it = topics.find(asked);
-    if (it == topics.end()) throw ImportError(file + ": topic " + asked + " is not in the bag; topics: " + list(topics));
+    if (it == topics.end())
+      throw ImportError(file + ": topic " + asked + " is not in the bag; topics: " + list(topics));
     if (!types.count(it->second)) {
       throw ImportError(file + ": topic " + asked + " carries " + it->second + ", not " + what);
     }
@@ -69,10 +72,12 @@ std::string choose(const std::map<std::string, std::string>& topics, const std::
   if (found.empty() && !required) return {};
   std::string names;
   for (const auto& t : found) names += " " + t;
-  throw ImportError(file + ": " + (found.empty() ? std::string("no ") + what + " topic in the bag; topics: " + list(topics)
-                                                 : std::string("several ") + what + " topics (" + names +
-                                                       " ); choose one with --" +
-                                                       (types.count(kOdometry) ? "odom" : "scan") + "-topic"));
+  throw ImportError(file + ": " +
+                    (found.empty()
+                         ? std::string("no ") + what + " topic in the bag; topics: " + list(topics)
+                         : std::string("several ") + what + " topics (" + names +
+                               " ); choose one with --" +
+                               (types.count(kOdometry) ? "odom" : "scan") + "-topic"));
 }
 
 // Turns any exception from rosbag/roscpp_serialization into an ImportError
@@ -85,7 +90,9 @@ boost::shared_ptr<T> instantiate(const rosbag::MessageInstance& m, const std::st
   } catch (const std::exception& e) {
     throw ImportError(w + ": cannot deserialise " + m.getDataType() + ": " + e.what());
   }
-  if (!msg) throw ImportError(w + ": is " + m.getDataType() + " (md5 " + m.getMD5Sum() + "), not the expected type");
+  if (!msg)
+    throw ImportError(w + ": is " + m.getDataType() + " (md5 " + m.getMD5Sum() +
+                      "), not the expected type");
   return msg;
 }
 
@@ -93,7 +100,8 @@ double stamp_of(const std_msgs::Header& h, const rosbag::MessageInstance& m) {
   return h.stamp.isZero() ? m.getTime().toSec() : h.stamp.toSec();
 }
 
-Eigen::Quaterniond quaternion(const geometry_msgs::Quaternion& q, const std::string& w, const char* field) {
+Eigen::Quaterniond quaternion(const geometry_msgs::Quaternion& q, const std::string& w,
+                              const char* field) {
   const Eigen::Quaterniond e(q.w, q.x, q.y, q.z);
   if (!e.coeffs().allFinite() || std::abs(e.norm() - 1.0) > 1e-3) {
     throw ImportError(w + ": field '" + field + "' is not a unit quaternion");
@@ -115,14 +123,16 @@ PoseTrack read_odometry(rosbag::Bag& bag, const std::string& file, const std::st
     const std::string w = where(file, topic, i++);
     const auto msg = instantiate<nav_msgs::Odometry>(m, w);
     const auto& p = msg->pose.pose;
-    track.add(stamp_of(msg->header, m), vec(p.position.x, p.position.y, p.position.z, w, "pose.pose.position"),
+    track.add(stamp_of(msg->header, m),
+              vec(p.position.x, p.position.y, p.position.z, w, "pose.pose.position"),
               quaternion(p.orientation, w, "pose.pose.orientation"), w);
   }
   return track;
 }
 
 // odom_frame -> base_frame transforms published directly on /tf (no chains).
-PoseTrack read_tf(rosbag::Bag& bag, const std::string& file, const std::string& topic, const ImportOptions& o) {
+PoseTrack read_tf(rosbag::Bag& bag, const std::string& file, const std::string& topic,
+                  const ImportOptions& o) {
   PoseTrack track;
   rosbag::View view(bag, rosbag::TopicQuery(topic));
   std::size_t i = 0;
@@ -131,7 +141,8 @@ PoseTrack read_tf(rosbag::Bag& bag, const std::string& file, const std::string& 
     const std::string w = where(file, topic, i++);
     const auto msg = instantiate<tf2_msgs::TFMessage>(m, w);
     for (const auto& t : msg->transforms) {
-      if (strip(t.header.frame_id) != o.odom_frame || strip(t.child_frame_id) != o.base_frame) continue;
+      if (strip(t.header.frame_id) != o.odom_frame || strip(t.child_frame_id) != o.base_frame)
+        continue;
       const auto& tr = t.transform.translation;
       track.add(stamp_of(t.header, m), vec(tr.x, tr.y, tr.z, w, "transforms.transform.translation"),
                 quaternion(t.transform.rotation, w, "transforms.transform.rotation"), w);
@@ -142,10 +153,11 @@ PoseTrack read_tf(rosbag::Bag& bag, const std::string& file, const std::string& 
 
 // base_frame -> `frame` composed along the /tf_static tree (child -> parent
 // links), or nullopt when the chain does not reach base_frame.
-std::optional<data::Pose3> static_mount(rosbag::Bag& bag, const std::string& file, const std::string& frame,
-                                        const ImportOptions& o) {
+std::optional<data::Pose3> static_mount(rosbag::Bag& bag, const std::string& file,
+                                        const std::string& frame, const ImportOptions& o) {
   auto strip = [](const std::string& f) { return !f.empty() && f[0] == '/' ? f.substr(1) : f; };
-  std::map<std::string, std::pair<std::string, Eigen::Isometry3d>> parent;  // child -> (parent, parent_T_child)
+  std::map<std::string, std::pair<std::string, Eigen::Isometry3d>>
+      parent;  // child -> (parent, parent_T_child)
   rosbag::View view(bag, rosbag::TopicQuery("/tf_static"));
   std::size_t i = 0;
   for (const rosbag::MessageInstance& m : view) {
@@ -154,7 +166,8 @@ std::optional<data::Pose3> static_mount(rosbag::Bag& bag, const std::string& fil
     for (const auto& t : msg->transforms) {
       const auto& tr = t.transform.translation;
       Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-      T.linear() = quaternion(t.transform.rotation, w, "transforms.transform.rotation").toRotationMatrix();
+      T.linear() =
+          quaternion(t.transform.rotation, w, "transforms.transform.rotation").toRotationMatrix();
       T.translation() = vec(tr.x, tr.y, tr.z, w, "transforms.transform.translation");
       parent[strip(t.child_frame_id)] = {strip(t.header.frame_id), T};
     }
@@ -171,7 +184,8 @@ std::optional<data::Pose3> static_mount(rosbag::Bag& bag, const std::string& fil
 }
 
 // The header.frame_id of the first scan message ("" when there is none).
-std::string first_frame(rosbag::View& view, bool is_cloud, const std::string& file, const std::string& topic) {
+std::string first_frame(rosbag::View& view, bool is_cloud, const std::string& file,
+                        const std::string& topic) {
   for (const rosbag::MessageInstance& m : view) {
     const std::string w = where(file, topic, 0);
     return is_cloud ? instantiate<sensor_msgs::PointCloud2>(m, w)->header.frame_id
@@ -182,15 +196,16 @@ std::string first_frame(rosbag::View& view, bool is_cloud, const std::string& fi
 
 RecordedScan from_laserscan(const sensor_msgs::LaserScan& msg, const rosbag::MessageInstance& m,
                             const std::string& w, const ImportOptions& o) {
-  LaserScanFields f{msg.angle_min, msg.angle_max, msg.angle_increment, msg.range_min, msg.range_max, msg.ranges};
+  LaserScanFields f{msg.angle_min, msg.angle_max, msg.angle_increment,
+                    msg.range_min, msg.range_max, msg.ranges};
   RecordedScan s;
   s.stamp = stamp_of(msg.header, m);
   s.points = laserscan_to_points(f, w, o.limits, &s.stats);
   return s;
 }
 
-RecordedScan from_cloud(const sensor_msgs::PointCloud2& msg, const rosbag::MessageInstance& m, const std::string& w,
-                        const ImportOptions& o) {
+RecordedScan from_cloud(const sensor_msgs::PointCloud2& msg, const rosbag::MessageInstance& m,
+                        const std::string& w, const ImportOptions& o) {
   PointCloud2View c;
   c.height = msg.height;
   c.width = msg.width;
@@ -206,9 +221,11 @@ RecordedScan from_cloud(const sensor_msgs::PointCloud2& msg, const rosbag::Messa
   return s;
 }
 
-void read_open_bag(rosbag::Bag& bag, const std::string& file, const ImportOptions& o, ScanSink& sink) {
+void read_open_bag(rosbag::Bag& bag, const std::string& file, const ImportOptions& o,
+                   ScanSink& sink) {
   const auto topics = topics_of(bag, file);
-  const std::string scan_topic = choose(topics, o.scan_topic, {kLaserScan, kCloud}, "sensor_msgs/LaserScan or PointCloud2", file, true);
+  const std::string scan_topic = choose(topics, o.scan_topic, {kLaserScan, kCloud},
+                                        "sensor_msgs/LaserScan or PointCloud2", file, true);
   const bool is_cloud = topics.at(scan_topic) == kCloud;
   const std::string odom_topic = choose(topics, o.odom_topic, {kOdometry}, kOdometry, file, false);
 
@@ -226,7 +243,8 @@ void read_open_bag(rosbag::Bag& bag, const std::string& file, const ImportOption
   }
   info.odometry = !track.empty();
   info.sensor = o.sensor.value_or(is_cloud ? data::SensorKind::Lidar3D : data::SensorKind::Lidar2D);
-  info.detail = "topic " + scan_topic + " (" + topics.at(scan_topic) + ") of " + std::filesystem::path(file).filename().string();
+  info.detail = "topic " + scan_topic + " (" + topics.at(scan_topic) + ") of " +
+                std::filesystem::path(file).filename().string();
   rosbag::View view(bag, rosbag::TopicQuery(scan_topic));
   info.expected = view.size();
   if (!o.sensor_pose && topics.count("/tf_static") && topics.at("/tf_static") == kTf) {
@@ -254,7 +272,10 @@ void read_bag(const std::string& path, const ImportOptions& options, ScanSink& s
   try {
     bag.open(path, rosbag::bagmode::Read);
   } catch (const std::exception& e) {
-    throw ImportError(path + ": not a readable ROS 1 bag (truncated, unindexed or not a bag; rosbag reindex repairs an unindexed one): " + e.what());
+    throw ImportError(path +
+                      ": not a readable ROS 1 bag (truncated, unindexed or not a bag; rosbag "
+                      "reindex repairs an unindexed one): " +
+                      e.what());
   }
   try {
     read_open_bag(bag, file, options, sink);

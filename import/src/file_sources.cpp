@@ -21,7 +21,8 @@ std::string slurp(const std::string& path) {
 
 std::string name_of(const std::vector<std::string>& files) {
   if (files.size() == 1) return fs::path(files.front()).filename().string();
-  return std::to_string(files.size()) + " files of " + fs::path(files.front()).parent_path().filename().string() + "/";
+  return std::to_string(files.size()) + " files of " +
+         fs::path(files.front()).parent_path().filename().string() + "/";
 }
 
 }  // namespace
@@ -56,7 +57,8 @@ void read_pcd_files(const std::vector<std::string>& files, const ImportOptions& 
   }
 }
 
-void read_json_files(const std::vector<std::string>& files, const ImportOptions& o, ScanSink& sink) {
+void read_json_files(const std::vector<std::string>& files, const ImportOptions& o,
+                     ScanSink& sink) {
   if (files.empty()) throw ImportError("no JSON file to import");
   // Parse all first: stamps are taken from the files only when every file has one.
   std::vector<JsonScan> scans;

@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 
 std::string lower_ext(const fs::path& p) {
   std::string e = p.extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(e.begin(), e.end(), e.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return e;
 }
 
@@ -35,7 +36,8 @@ std::vector<std::string> files_with(const std::string& dir, const std::string& e
 double y_d_of(const ImportOptions& o) {
   const double y_d = o.y_d.value_or(o.side == control::Side::Right ? 1.5 : -1.5);
   if (!std::isfinite(y_d) || y_d == 0.0 || (y_d > 0.0) != (o.side == control::Side::Right)) {
-    throw std::invalid_argument("y_d " + std::to_string(y_d) + " disagrees with side " + control::to_string(o.side) +
+    throw std::invalid_argument("y_d " + std::to_string(y_d) + " disagrees with side " +
+                                control::to_string(o.side) +
                                 " (y_d > 0 means the structure is on the right)");
   }
   return y_d;
@@ -43,7 +45,8 @@ double y_d_of(const ImportOptions& o) {
 
 class DatasetSink : public ScanSink {
  public:
-  DatasetSink(std::string out, const ImportOptions& o, ImportSummary& summary, const ProgressFn& progress)
+  DatasetSink(std::string out, const ImportOptions& o, ImportSummary& summary,
+              const ProgressFn& progress)
       : out_(std::move(out)), o_(o), summary_(summary), progress_(progress) {}
 
   void begin(const SourceInfo& info) override {
@@ -62,8 +65,9 @@ class DatasetSink : public ScanSink {
     meta.side = o_.side;
     meta.y_d = y_d_of(o_);
     meta.odometry = info.odometry;
-    meta.description = "imported by edgetrack import from " + info.detail +
-                       (info.odometry ? "; poses: " + info.odometry_source : "; no odometry: constant poses");
+    meta.description =
+        "imported by edgetrack import from " + info.detail +
+        (info.odometry ? "; poses: " + info.odometry_source : "; no odometry: constant poses");
     writer_ = std::make_unique<data::DatasetWriter>(out_, meta, o_.encoding);
     summary_.sensor = info.sensor;
     summary_.source_detail = info.detail;
@@ -92,8 +96,10 @@ class DatasetSink : public ScanSink {
     summary_.scans_written = writer_->size();
     writer_->close();
     if (summary_.scans_written == 0) {
-      throw ImportError("no scan left to write (" + std::to_string(summary_.dropped_stamp) + " with a stamp not after "
-                        "the previous one, " + std::to_string(summary_.dropped_no_odometry) +
+      throw ImportError("no scan left to write (" + std::to_string(summary_.dropped_stamp) +
+                        " with a stamp not after "
+                        "the previous one, " +
+                        std::to_string(summary_.dropped_no_odometry) +
                         " outside the odometry's time span)");
     }
   }
@@ -114,11 +120,16 @@ class DatasetSink : public ScanSink {
 
 const char* to_string(SourceFormat f) {
   switch (f) {
-    case SourceFormat::Bag: return "ROS 1 bag";
-    case SourceFormat::PcdFile: return "PCD file";
-    case SourceFormat::PcdFolder: return "folder of PCD files";
-    case SourceFormat::JsonFile: return "JSON range/bearing scan";
-    case SourceFormat::JsonFolder: return "folder of JSON range/bearing scans";
+    case SourceFormat::Bag:
+      return "ROS 1 bag";
+    case SourceFormat::PcdFile:
+      return "PCD file";
+    case SourceFormat::PcdFolder:
+      return "folder of PCD files";
+    case SourceFormat::JsonFile:
+      return "JSON range/bearing scan";
+    case SourceFormat::JsonFolder:
+      return "folder of JSON range/bearing scans";
   }
   return "?";
 }
@@ -127,7 +138,8 @@ SourceFormat detect_format(const std::string& src) {
   const fs::path p(src);
   if (fs::is_directory(p)) {
     const bool pcd = !files_with(src, ".pcd").empty(), json = !files_with(src, ".json").empty();
-    if (pcd && json) throw ImportError(src + ": holds both .pcd and .json files; import one kind at a time");
+    if (pcd && json)
+      throw ImportError(src + ": holds both .pcd and .json files; import one kind at a time");
     if (pcd) return SourceFormat::PcdFolder;
     if (json) return SourceFormat::JsonFolder;
     throw ImportError(src + ": a folder with neither .pcd nor .json files");
@@ -137,11 +149,12 @@ SourceFormat detect_format(const std::string& src) {
   if (e == ".bag") return SourceFormat::Bag;
   if (e == ".pcd") return SourceFormat::PcdFile;
   if (e == ".json") return SourceFormat::JsonFile;
-  throw ImportError(src + ": unknown format (expected .bag, .pcd, .json or a folder of .pcd / .json files)");
+  throw ImportError(
+      src + ": unknown format (expected .bag, .pcd, .json or a folder of .pcd / .json files)");
 }
 
-ImportSummary import_recording(const std::string& src, const std::string& out, const ImportOptions& options,
-                               const ProgressFn& progress) {
+ImportSummary import_recording(const std::string& src, const std::string& out,
+                               const ImportOptions& options, const ProgressFn& progress) {
   if (!(options.period > 0.0)) throw std::invalid_argument("period must be > 0");
   y_d_of(options);  // a configuration error before anything is read
   ImportSummary summary;
@@ -151,11 +164,21 @@ ImportSummary import_recording(const std::string& src, const std::string& out, c
   try {
     DatasetSink sink(out, options, summary, progress);
     switch (summary.format) {
-      case SourceFormat::Bag: read_bag(src, options, sink); break;
-      case SourceFormat::PcdFile: read_pcd_files({src}, options, sink); break;
-      case SourceFormat::PcdFolder: read_pcd_files(files_with(src, ".pcd"), options, sink); break;
-      case SourceFormat::JsonFile: read_json_files({src}, options, sink); break;
-      case SourceFormat::JsonFolder: read_json_files(files_with(src, ".json"), options, sink); break;
+      case SourceFormat::Bag:
+        read_bag(src, options, sink);
+        break;
+      case SourceFormat::PcdFile:
+        read_pcd_files({src}, options, sink);
+        break;
+      case SourceFormat::PcdFolder:
+        read_pcd_files(files_with(src, ".pcd"), options, sink);
+        break;
+      case SourceFormat::JsonFile:
+        read_json_files({src}, options, sink);
+        break;
+      case SourceFormat::JsonFolder:
+        read_json_files(files_with(src, ".json"), options, sink);
+        break;
     }
     sink.close();
   } catch (...) {

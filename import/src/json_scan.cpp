@@ -1,8 +1,7 @@
 // Range/bearing scans in JSON (nlohmann-json) -> points (sensor frame, z = 0).
 #include <cmath>
-#include <optional>
-
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "edgetrack/import/conversions.hpp"
 
@@ -26,32 +25,37 @@ const json& array_field(const json& doc, const char* key, const std::string& nam
 double element(const json& a, std::size_t i, const char* key, const std::string& name) {
   const json& v = a[i];
   if (v.is_null()) return std::nan("");
-  if (!v.is_number()) fail(name, std::string(key) + "[" + std::to_string(i) + "]", "is not a number");
+  if (!v.is_number())
+    fail(name, std::string(key) + "[" + std::to_string(i) + "]", "is not a number");
   return v.get<double>();
 }
 
 std::optional<double> optional_number(const json& doc, const char* key, const std::string& name) {
   const auto it = doc.find(key);
   if (it == doc.end()) return std::nullopt;
-  if (!it->is_number() || !std::isfinite(it->get<double>())) fail(name, key, "is not a finite number");
+  if (!it->is_number() || !std::isfinite(it->get<double>()))
+    fail(name, key, "is not a finite number");
   return it->get<double>();
 }
 
 }  // namespace
 
-JsonScan parse_json_scan(std::string_view text, const std::string& name, const RangeLimits& limits) {
+JsonScan parse_json_scan(std::string_view text, const std::string& name,
+                         const RangeLimits& limits) {
   json doc;
   try {
     doc = json::parse(text.begin(), text.end());
   } catch (const json::parse_error& e) {
     throw ImportError(name + ": not valid JSON (byte " + std::to_string(e.byte) + ")");
   }
-  if (!doc.is_object()) throw ImportError(name + ": expected an object {\"ranges\": [...], \"bearings\": [...]}");
+  if (!doc.is_object())
+    throw ImportError(name + ": expected an object {\"ranges\": [...], \"bearings\": [...]}");
   const json& ranges = array_field(doc, "ranges", name);
   const json& bearings = array_field(doc, "bearings", name);
   if (ranges.size() != bearings.size()) {
-    fail(name, "ranges", "has " + std::to_string(ranges.size()) + " elements, 'bearings' has " +
-                             std::to_string(bearings.size()));
+    fail(name, "ranges",
+         "has " + std::to_string(ranges.size()) + " elements, 'bearings' has " +
+             std::to_string(bearings.size()));
   }
   const double lo = optional_number(doc, "range_min", name).value_or(0.0);
   const double hi = optional_number(doc, "range_max", name).value_or(INFINITY);
@@ -73,7 +77,8 @@ JsonScan parse_json_scan(std::string_view text, const std::string& name, const R
       ++out.stats.out_of_range;
       continue;
     }
-    out.points.emplace_back(static_cast<float>(r * std::cos(b)), static_cast<float>(r * std::sin(b)), 0.0f);
+    out.points.emplace_back(static_cast<float>(r * std::cos(b)),
+                            static_cast<float>(r * std::sin(b)), 0.0f);
   }
   out.stats.kept = out.points.size();
   return out;

@@ -41,13 +41,15 @@ Accessor find(const PointCloud2View& c, const char* name, const std::string& whe
   for (const auto& f : c.fields) {
     if (f.name != name) continue;
     if (f.datatype != kFloat32 && f.datatype != kFloat64) {
-      fail(where, std::string("fields.") + name, "has datatype " + std::to_string(f.datatype) +
-                                                     " (only FLOAT32 = 7 and FLOAT64 = 8 are supported)");
+      fail(where, std::string("fields.") + name,
+           "has datatype " + std::to_string(f.datatype) +
+               " (only FLOAT32 = 7 and FLOAT64 = 8 are supported)");
     }
     const std::uint64_t width = f.datatype == kFloat64 ? 8 : 4;
     if (static_cast<std::uint64_t>(f.offset) + width > c.point_step) {
-      fail(where, std::string("fields.") + name, "offset " + std::to_string(f.offset) + " lies outside point_step " +
-                                                     std::to_string(c.point_step));
+      fail(where, std::string("fields.") + name,
+           "offset " + std::to_string(f.offset) + " lies outside point_step " +
+               std::to_string(c.point_step));
     }
     return {f.offset, f.datatype == kFloat64};
   }
@@ -56,17 +58,21 @@ Accessor find(const PointCloud2View& c, const char* name, const std::string& whe
 
 }  // namespace
 
-std::vector<Eigen::Vector3f> pointcloud2_to_points(const PointCloud2View& c, const std::string& where,
+std::vector<Eigen::Vector3f> pointcloud2_to_points(const PointCloud2View& c,
+                                                   const std::string& where,
                                                    const RangeLimits& limits, BeamStats* stats) {
   const Accessor ax = find(c, "x", where), ay = find(c, "y", where), az = find(c, "z", where);
   if (c.point_step == 0 && c.width > 0) fail(where, "point_step", "is 0");
   const std::uint64_t row_bytes = static_cast<std::uint64_t>(c.width) * c.point_step;
   if (c.row_step < row_bytes) {
-    fail(where, "row_step", std::to_string(c.row_step) + " < width x point_step = " + std::to_string(row_bytes));
+    fail(where, "row_step",
+         std::to_string(c.row_step) + " < width x point_step = " + std::to_string(row_bytes));
   }
   const std::uint64_t need = static_cast<std::uint64_t>(c.height) * c.row_step;
   if (need > c.size || (c.size > 0 && c.data == nullptr)) {
-    fail(where, "data", "holds " + std::to_string(c.size) + " bytes, height x row_step needs " + std::to_string(need));
+    fail(where, "data",
+         "holds " + std::to_string(c.size) + " bytes, height x row_step needs " +
+             std::to_string(need));
   }
   const bool swap = c.is_bigendian != host_is_big_endian();
   BeamStats s;
@@ -74,7 +80,8 @@ std::vector<Eigen::Vector3f> pointcloud2_to_points(const PointCloud2View& c, con
   out.reserve(static_cast<std::size_t>(c.height) * c.width);
   for (std::uint32_t r = 0; r < c.height; ++r) {
     for (std::uint32_t k = 0; k < c.width; ++k) {
-      const std::uint8_t* p = c.data + static_cast<std::size_t>(r) * c.row_step + static_cast<std::size_t>(k) * c.point_step;
+      const std::uint8_t* p = c.data + static_cast<std::size_t>(r) * c.row_step +
+                              static_cast<std::size_t>(k) * c.point_step;
       auto get = [&](const Accessor& a) {
         return a.is_double ? load<double>(p + a.offset, swap) : load<float>(p + a.offset, swap);
       };

@@ -19,13 +19,13 @@ data::Pose3 to_pose(const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
   return out;
 }
 
-void PoseTrack::add(double stamp, const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
-                    const std::string& where) {
+void PoseTrack::add(double stamp, const Eigen::Vector3d& position,
+                    const Eigen::Quaterniond& orientation, const std::string& where) {
   if (!std::isfinite(stamp)) throw ImportError(where + ": field 'header.stamp' is not finite");
   if (!stamps_.empty() && !(stamp > stamps_.back())) {
     if (stamp == stamps_.back()) return;  // a repeated pose (same stamp) adds nothing
-    throw ImportError(where + ": field 'header.stamp' goes back in time (" + std::to_string(stamp) + " after " +
-                      std::to_string(stamps_.back()) + ")");
+    throw ImportError(where + ": field 'header.stamp' goes back in time (" + std::to_string(stamp) +
+                      " after " + std::to_string(stamps_.back()) + ")");
   }
   stamps_.push_back(stamp);
   positions_.push_back(position);
@@ -42,7 +42,8 @@ std::optional<data::Pose3> PoseTrack::at(double stamp, double hold) const {
     if (stamp - stamps_.back() > hold) return std::nullopt;
     return to_pose(positions_.back(), orientations_.back());
   }
-  const auto hi = static_cast<std::size_t>(std::upper_bound(stamps_.begin(), stamps_.end(), stamp) - stamps_.begin());
+  const auto hi = static_cast<std::size_t>(std::upper_bound(stamps_.begin(), stamps_.end(), stamp) -
+                                           stamps_.begin());
   const std::size_t lo = hi - 1;
   const double t = (stamp - stamps_[lo]) / (stamps_[hi] - stamps_[lo]);
   return to_pose(positions_[lo] + t * (positions_[hi] - positions_[lo]),

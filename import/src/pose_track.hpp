@@ -1,10 +1,9 @@
 #pragma once
 // Stamped odometry poses, interpolated to scan stamps (private to the importer).
+#include <Eigen/Geometry>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "edgetrack/data/pose3.hpp"
 

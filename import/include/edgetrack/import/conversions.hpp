@@ -2,14 +2,13 @@
 // Pure conversions from recorded messages to points in the sensor frame. No
 // ROS, PCL or JSON type appears here: the bag reader fills these plain views,
 // so the conversions are testable (and fuzzable) from in-memory buffers.
+#include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace edgetrack::importer {
 
@@ -55,14 +54,17 @@ struct RangeLimits {
 // LaserScan convention for "no return"). Throws ImportError (prefixed with
 // `where`) when the header fields are non-finite, range_min > range_max,
 // angle_increment is 0 or disagrees with angle_max by more than one beam.
-std::vector<Eigen::Vector3f> laserscan_to_points(const LaserScanFields& scan, const std::string& where,
-                                                 const RangeLimits& limits = {}, BeamStats* stats = nullptr);
+std::vector<Eigen::Vector3f> laserscan_to_points(const LaserScanFields& scan,
+                                                 const std::string& where,
+                                                 const RangeLimits& limits = {},
+                                                 BeamStats* stats = nullptr);
 
 // A sensor_msgs/PointCloud2 as raw bytes.
 struct PointFieldView {
   std::string name;
   std::uint32_t offset = 0;
-  std::uint8_t datatype = 0;  // sensor_msgs/PointField: 7 FLOAT32, 8 FLOAT64 (others rejected for x y z)
+  std::uint8_t datatype =
+      0;  // sensor_msgs/PointField: 7 FLOAT32, 8 FLOAT64 (others rejected for x y z)
   std::uint32_t count = 1;
 };
 struct PointCloud2View {
@@ -78,8 +80,10 @@ struct PointCloud2View {
 // drivers in unorganised clouds) are dropped. Throws ImportError naming the
 // field when x/y/z is missing, has another type, or lies outside point_step,
 // or when data is shorter than height·row_step.
-std::vector<Eigen::Vector3f> pointcloud2_to_points(const PointCloud2View& cloud, const std::string& where,
-                                                   const RangeLimits& limits = {}, BeamStats* stats = nullptr);
+std::vector<Eigen::Vector3f> pointcloud2_to_points(const PointCloud2View& cloud,
+                                                   const std::string& where,
+                                                   const RangeLimits& limits = {},
+                                                   BeamStats* stats = nullptr);
 
 // A range/bearing scan as JSON: {"ranges": [...], "bearings": [...]} (m, rad;
 // the format of kam3k/laser_line_extraction's test data). Optional keys
@@ -93,6 +97,7 @@ struct JsonScan {
   double stamp = 0.0;
   BeamStats stats;
 };
-JsonScan parse_json_scan(std::string_view text, const std::string& name, const RangeLimits& limits = {});
+JsonScan parse_json_scan(std::string_view text, const std::string& name,
+                         const RangeLimits& limits = {});
 
 }  // namespace edgetrack::importer

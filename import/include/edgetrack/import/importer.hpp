@@ -21,19 +21,19 @@ const char* to_string(SourceFormat f);
 SourceFormat detect_format(const std::string& src);  // throws ImportError
 
 struct ImportOptions {
-  std::string scan_topic;          // bag: empty = the only LaserScan / PointCloud2 topic
-  std::string odom_topic;          // bag: empty = the only nav_msgs/Odometry topic, if any
+  std::string scan_topic;                // bag: empty = the only LaserScan / PointCloud2 topic
+  std::string odom_topic;                // bag: empty = the only nav_msgs/Odometry topic, if any
   std::string odom_frame = "odom";       // bag, tf fallback: parent frame of the base pose
   std::string base_frame = "base_link";  // bag, tf fallback: child frame
-  bool use_tf = true;              // bag: without an Odometry topic, take odom->base from /tf
+  bool use_tf = true;                    // bag: without an Odometry topic, take odom->base from /tf
   std::optional<data::SensorKind> sensor;  // default: 2d for LaserScan/JSON, 3d for PointCloud2/PCD
   // base -> sensor; empty: a bag's /tf_static chain base_frame -> the scan's
   // header.frame_id when there is one, else identity.
   std::optional<data::Pose3> sensor_pose;
   control::Side side = control::Side::Left;
-  std::optional<double> y_d;       // default: 1.5 m towards `side` (signed as ARCHITECTURE.md)
-  RangeLimits limits{};            // on top of each message's own limits
-  double period = 0.1;             // s between scans when the source has no stamps (PCD, JSON)
+  std::optional<double> y_d;  // default: 1.5 m towards `side` (signed as ARCHITECTURE.md)
+  RangeLimits limits{};       // on top of each message's own limits
+  double period = 0.1;        // s between scans when the source has no stamps (PCD, JSON)
   data::PcdEncoding encoding = data::PcdEncoding::Binary;
 };
 
@@ -54,7 +54,7 @@ using ProgressFn = std::function<void(std::size_t, std::size_t)>;
 
 // Imports src into the (empty or new) directory out. Throws ImportError for
 // bad recordings, std::runtime_error when out cannot be written.
-ImportSummary import_recording(const std::string& src, const std::string& out, const ImportOptions& options,
-                               const ProgressFn& progress = {});
+ImportSummary import_recording(const std::string& src, const std::string& out,
+                               const ImportOptions& options, const ProgressFn& progress = {});
 
 }  // namespace edgetrack::importer

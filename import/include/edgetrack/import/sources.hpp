@@ -4,12 +4,11 @@
 // throws ImportError naming the file / topic, the message index and the field.
 // These are also the entry points for fuzz targets: a sink that does nothing
 // is enough (see NullSink).
+#include <Eigen/Core>
 #include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "edgetrack/data/lidar.hpp"
 #include "edgetrack/data/pose3.hpp"
@@ -24,13 +23,14 @@ struct SourceInfo {
   std::string detail;           // what is read, for meta.yaml's description
   std::string odometry_source;  // e.g. "nav_msgs/Odometry on /odom"
   std::size_t expected = 0;     // number of scans, 0 when unknown
-  std::optional<data::Pose3> sensor_pose;  // base -> sensor when the recording says (bag: /tf_static)
+  std::optional<data::Pose3>
+      sensor_pose;  // base -> sensor when the recording says (bag: /tf_static)
   std::string sensor_pose_source;
 };
 
 struct RecordedScan {
-  double stamp = 0.0;                // s
-  std::optional<data::Pose3> pose;   // odometry at the stamp; empty: none there (outside its span)
+  double stamp = 0.0;               // s
+  std::optional<data::Pose3> pose;  // odometry at the stamp; empty: none there (outside its span)
   std::vector<Eigen::Vector3f> points;  // sensor frame
   BeamStats stats;
 };
@@ -56,10 +56,12 @@ class NullSink : public ScanSink {
 void read_bag(const std::string& path, const ImportOptions& options, ScanSink& sink);
 
 // PCD files in the given order (one scan each, stamps i·period).
-void read_pcd_files(const std::vector<std::string>& files, const ImportOptions& options, ScanSink& sink);
+void read_pcd_files(const std::vector<std::string>& files, const ImportOptions& options,
+                    ScanSink& sink);
 
 // JSON range/bearing files in the given order (stamps from "stamp" when every
 // file has one, else i·period).
-void read_json_files(const std::vector<std::string>& files, const ImportOptions& options, ScanSink& sink);
+void read_json_files(const std::vector<std::string>& files, const ImportOptions& options,
+                     ScanSink& sink);
 
 }  // namespace edgetrack::importer
