@@ -12,6 +12,8 @@ void register_scan2edge(CLI::App& app);
 void register_follow(CLI::App& app);
 void register_replay(CLI::App& app);
 void register_bench(CLI::App& app);
+void register_import(CLI::App& app);
+void register_regress(CLI::App& app);
 
 inline void register_commands(CLI::App& app) {
   register_control_sim(app);
@@ -22,6 +24,8 @@ inline void register_commands(CLI::App& app) {
   register_follow(app);
   register_replay(app);
   register_bench(app);
+  register_import(app);
+  register_regress(app);
 }
 
 }  // namespace edgetrack::apps
