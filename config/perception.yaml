@@ -8,13 +8,15 @@ roi_extra_width: 1.0     # m beyond |y_d| + selection.lateral_margin, both sides
 roi_radius: 25.0         # m, coarse bound of the map query
 clear_range: 8.0         # m: rays to points outside the ROI clear free space this far
 max_pose_jump: 3.0       # m between consecutive poses; more resets the map
+resolution_3d: 0.10      # m: map.resolution for 3D sensors
 line_threshold: 0.1      # m, RANSAC line baseline
 map:
-  resolution: 0.10       # m
+  resolution: 0.15       # m (2D sensors; 3D: resolution_3d)
   max_range: 20.0        # m
   window: 12.0           # m kept around the robot
-  forget_every: 5        # insertions between forgetting sweeps
+  forget_every: 20       # insertions between forgetting sweeps (each rebuilds the tree)
   ray_cast: true
+  ray_angle: 0.02        # rad: one ray per direction cell, the other hits without a ray
   prob_hit: 0.7
   prob_miss: 0.4
   occupancy_threshold: 0.5
@@ -28,6 +30,7 @@ ground:                  # 3D only
   band_max: 1.1
 cluster:
   tolerance: 0.25        # m
+  cell: 0.0              # m: voxel columns merged into cells of this size before clustering (0: none)
   min_points: 3
   max_points: 100000
 model:

@@ -24,7 +24,7 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
   }
   perception::TrackerConfig c;
   if (root.IsNull()) return c;
-  r.check_keys(root, "", {"method", "accumulate", "roi_radius", "roi_extra_width", "clear_range", "max_pose_jump", "line_threshold", "map", "ground",
+  r.check_keys(root, "", {"method", "accumulate", "roi_radius", "roi_extra_width", "clear_range", "max_pose_jump", "resolution_3d", "line_threshold", "map", "ground",
                           "cluster", "model", "selection", "fit", "validity"});
   if (root["method"]) {
     try {
@@ -37,11 +37,13 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
   r.number(root, "", "roi_radius", c.roi_radius);
   r.number(root, "", "roi_extra_width", c.roi_extra_width);
   r.number(root, "", "clear_range", c.clear_range);
+  r.number(root, "", "resolution_3d", c.resolution_3d);
+  require(r, root, "resolution_3d", c.resolution_3d >= 0.01 && c.resolution_3d <= 1.0, "must be in [0.01, 1] m");
   r.number(root, "", "max_pose_jump", c.max_pose_jump);
   r.number(root, "", "line_threshold", c.line_threshold);
   if (const YAML::Node m = root["map"]) {
     r.check_keys(m, "map", {"resolution", "max_range", "window", "forget_every", "ray_cast", "prob_hit", "prob_miss",
-                            "occupancy_threshold", "raw_points_per_voxel"});
+                            "occupancy_threshold", "raw_points_per_voxel", "ray_angle"});
     r.number(m, "map", "resolution", c.map.resolution);
     r.number(m, "map", "max_range", c.map.max_range);
     r.number(m, "map", "window", c.map.window);
@@ -51,6 +53,8 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
     r.number(m, "map", "prob_miss", c.map.prob_miss);
     r.number(m, "map", "occupancy_threshold", c.map.occupancy_threshold);
     r.integer(m, "map", "raw_points_per_voxel", c.map.raw_points_per_voxel);
+    r.number(m, "map", "ray_angle", c.map.ray_angle);
+    require(r, m, "map.ray_angle", c.map.ray_angle >= 0.0 && c.map.ray_angle <= 0.2, "must be in [0, 0.2] rad");
     require(r, m, "map.resolution", c.map.resolution >= 0.01 && c.map.resolution <= 1.0, "must be in [0.01, 1] m");
     require(r, m, "map.prob_hit", c.map.prob_hit > 0.5 && c.map.prob_hit < 1.0, "must be in (0.5, 1)");
     require(r, m, "map.prob_miss", c.map.prob_miss > 0.0 && c.map.prob_miss < 0.5, "must be in (0, 0.5)");
@@ -66,11 +70,14 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
     require(r, g, "ground.band_max", c.ground.band_max > c.ground.band_min, "must be above band_min");
   }
   if (const YAML::Node k = root["cluster"]) {
-    r.check_keys(k, "cluster", {"tolerance", "min_points", "max_points"});
+    r.check_keys(k, "cluster", {"tolerance", "cell", "min_points", "max_points"});
     r.number(k, "cluster", "tolerance", c.cluster.tolerance);
+    r.number(k, "cluster", "cell", c.cluster.cell);
     r.integer(k, "cluster", "min_points", c.cluster.min_points);
     r.integer(k, "cluster", "max_points", c.cluster.max_points);
     require(r, k, "cluster.tolerance", c.cluster.tolerance > 0.0, "must be > 0");
+    require(r, k, "cluster.cell", c.cluster.cell >= 0.0 && c.cluster.cell < c.cluster.tolerance,
+            "must be in [0, cluster.tolerance) m");
   }
   if (const YAML::Node m = root["model"]) {
     r.check_keys(m, "model", {"trunk_max_extent", "segment_max_thickness_ratio", "radius_min", "canopy_radius_max", "radius_max", "circle_threshold", "line_threshold",

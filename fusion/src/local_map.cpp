@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <unordered_map>
+#include <unordered_set>
 
 #include <octomap/OcTree.h>
 
@@ -39,14 +40,30 @@ LocalMap& LocalMap::operator=(LocalMap&&) noexcept = default;
 
 void LocalMap::insert(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3d& origin) {
   if (!origin.allFinite()) return;
-  octomap::Pointcloud cloud;
+  octomap::Pointcloud cloud;  // rays are cast to these
+  std::vector<octomap::OcTreeKey> hits;  // only marked occupied (a ray in their direction was cast)
   cloud.reserve(points.size());
   const double max2 = config_.max_range * config_.max_range;
+  std::unordered_set<std::int64_t> directions;
+  const double inv_angle = config_.ray_cast && config_.ray_angle > 0.0 ? 1.0 / config_.ray_angle : 0.0;
   for (const Eigen::Vector3f& p : points) {
     if (!p.allFinite()) continue;
-    if ((p.cast<double>() - origin).squaredNorm() > max2) continue;
-    cloud.push_back(p.x(), p.y(), p.z());
+    const Eigen::Vector3d d = p.cast<double>() - origin;
+    if (d.squaredNorm() > max2) continue;
+    bool ray = true;
+    if (inv_angle > 0.0 && d.squaredNorm() > 1e-6) {
+      const Eigen::Vector3d u = d * (inv_angle / d.norm());
+      const auto ix = static_cast<std::int64_t>(std::floor(u.x())) & 0xFFFF;
+      const auto iy = static_cast<std::int64_t>(std::floor(u.y())) & 0xFFFF;
+      const auto iz = static_cast<std::int64_t>(std::floor(u.z())) & 0xFFFF;
+      ray = directions.insert((ix << 32) | (iy << 16) | iz).second;
+    }
     octomap::OcTreeKey key;
+    if (ray) {
+      cloud.push_back(p.x(), p.y(), p.z());
+    } else if (impl_->tree.coordToKeyChecked(p.x(), p.y(), p.z(), key)) {
+      hits.push_back(key);
+    }
     if (!impl_->tree.coordToKeyChecked(p.x(), p.y(), p.z(), key)) continue;
     Mean& m = impl_->means[key];
     if (m.count >= kMaxWeight) {
@@ -68,7 +85,10 @@ void LocalMap::insert(const std::vector<Eigen::Vector3f>& points, const Eigen::V
   if (config_.ray_cast) {
     // discretize = true: one ray per end voxel, not per point (many points of
     // a dense scan share a voxel).
-    impl_->tree.insertPointCloud(cloud, o, config_.max_range, false, true);
+    // lazy_eval: inner nodes are not updated per voxel (we query leaves only;
+    // forget_far_from() rebuilds them): about half the cost of a ray.
+    impl_->tree.insertPointCloud(cloud, o, config_.max_range, true, true);
+    for (const auto& key : hits) impl_->tree.updateNode(key, true, true);
   } else {
     for (const auto& p : cloud) impl_->tree.updateNode(p, true, true);
     impl_->tree.updateInnerOccupancy();
@@ -95,7 +115,7 @@ void LocalMap::clear_along(const std::vector<Eigen::Vector3f>& points, const Eig
     if (n < 1e-6) continue;
     p = o + d * static_cast<float>((range + 1.0) / n);
   }
-  impl_->tree.insertPointCloud(cloud, o, range, false, true);
+  impl_->tree.insertPointCloud(cloud, o, range, true, true);
 }
 
 void LocalMap::forget_far_from(const Eigen::Vector3d& robot) {

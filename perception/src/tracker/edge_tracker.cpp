@@ -35,6 +35,33 @@ void thin(std::vector<Eigen::Vector3f>& pts, double cell) {
   pts.resize(kept);
 }
 
+// One ray per direction cell (about `angle` rad) from `origin`: the rays
+// that only clear free space need not be denser than the voxels they cross.
+void thin_directions(std::vector<Eigen::Vector3f>& pts, const Eigen::Vector3f& origin, double angle) {
+  std::unordered_set<std::int64_t> seen;
+  seen.reserve(pts.size());
+  const float inv = static_cast<float>(1.0 / angle);
+  std::size_t kept = 0;
+  for (const auto& p : pts) {
+    const Eigen::Vector3f d = p - origin;
+    const float n = d.norm();
+    if (!(n > 1e-3f)) continue;
+    const Eigen::Vector3f u = d * (inv / n);
+    const auto ix = static_cast<std::int64_t>(std::floor(u.x())) & 0xFFFF;
+    const auto iy = static_cast<std::int64_t>(std::floor(u.y())) & 0xFFFF;
+    const auto iz = static_cast<std::int64_t>(std::floor(u.z())) & 0xFFFF;
+    if (seen.insert((ix << 32) | (iy << 16) | iz).second) pts[kept++] = p;
+  }
+  pts.resize(kept);
+}
+
+// rad between the free-space rays cast to points outside the ROI (2D: 0.16 m
+// apart at the 8 m clearing range, 3D: 0.4 m; a voxel missed by one scan's
+// rays is crossed by a later scan's). In 3D these rays cost more than all
+// the rest of the map update.
+constexpr double kClearAngle2d = 0.02;
+constexpr double kClearAngle3d = 0.05;
+
 double ms_since(Clock::time_point& t) {
   const auto now = Clock::now();
   const double ms = std::chrono::duration<double, std::milli>(now - t).count();
@@ -125,7 +152,10 @@ Method method_from_string(const std::string& name) {
 }
 
 EdgeTracker::EdgeTracker(const TrackerConfig& config, const data::Pose3& sensor_in_base, bool sensor_3d)
-    : config_(config), sensor_in_base_(sensor_in_base), sensor_3d_(sensor_3d), map_(config.map) {}
+    : config_(config), sensor_in_base_(sensor_in_base), sensor_3d_(sensor_3d) {
+  if (sensor_3d_) config_.map.resolution = config_.resolution_3d;
+  map_ = fusion::LocalMap(config_.map);
+}
 
 void EdgeTracker::reset() {
   map_.clear();
@@ -282,38 +312,47 @@ EdgeEstimate EdgeTracker::process(const ScanInput& in) {
   // Scan -> base (ground removal happens there: z is up) -> odom.
   const Eigen::Isometry3d t_bs = sensor_in_base_.isometry();
   const Eigen::Isometry3d t_ob = base.isometry();
-  std::vector<Eigen::Vector3f> pts;
-  pts.reserve(in.points->size());
   const Eigen::Matrix3f r_bs = t_bs.linear().cast<float>();
   const Eigen::Vector3f o_bs = t_bs.translation().cast<float>();
+  // Region of interest, applied before insertion (rays to what is never used
+  // cost the most): the stretch the selection searches, both sides, up to
+  // the followed structure and a margin beyond it. The base frame's x, y are
+  // the robot frame's, so the test needs no transform.
+  const SelectionConfig& sel = config_.selection;
+  const double half_width = std::abs(in.y_d) + sel.lateral_margin + config_.roi_extra_width;
+  auto in_box = [&](double x, double y) {
+    return x >= -sel.behind - 1.0 && x <= sel.ahead + 1.0 && std::abs(y) <= half_width;
+  };
+  std::vector<Eigen::Vector3f> pts, outside;
+  pts.reserve(in.points->size());
   for (const auto& p : *in.points) {
     if (p.allFinite()) pts.push_back(r_bs * p + o_bs);
   }
   out.times.transform = ms_since(clock);
+  // The ground plane from the whole scan (the ROI alone, a narrow strip
+  // under canopies, measured worse on foliage-3d and slope-3d); only the
+  // height band goes on, which also keeps rays to far ground out of the
+  // free-space clearing below.
   if (sensor_3d_) pts = remove_ground(pts, config_.ground).kept;
-  out.times.ground = ms_since(clock);
-  const Eigen::Matrix3f r_ob = t_ob.linear().cast<float>();
-  const Eigen::Vector3f o_ob = t_ob.translation().cast<float>();
-  // Region of interest, applied before insertion (rays to what is never used
-  // cost the most): the stretch the selection searches, both sides, up to
-  // the followed structure and a margin beyond it.
-  const SelectionConfig& sel = config_.selection;
-  const double half_width = std::abs(in.y_d) + sel.lateral_margin + config_.roi_extra_width;
-  auto in_roi = [&](double x, double y) {
-    const Eigen::Vector2d r = to_robot({x, y}, robot);
-    return r.x() >= -sel.behind - 1.0 && r.x() <= sel.ahead + 1.0 && std::abs(r.y()) <= half_width;
-  };
-  std::vector<Eigen::Vector3f> outside;
   std::size_t kept = 0;
-  for (auto& p : pts) {
-    p = r_ob * p + o_ob;
-    if (in_roi(p.x(), p.y())) {
-      pts[kept++] = p;
+  for (const auto& q : pts) {
+    if (in_box(q.x(), q.y())) {
+      pts[kept++] = q;
     } else {
-      outside.push_back(p);
+      outside.push_back(q);
     }
   }
   pts.resize(kept);
+  out.times.ground = ms_since(clock);
+  thin_directions(outside, o_bs, sensor_3d_ ? kClearAngle3d : kClearAngle2d);
+  const Eigen::Matrix3f r_ob = t_ob.linear().cast<float>();
+  const Eigen::Vector3f o_ob = t_ob.translation().cast<float>();
+  for (auto& p : pts) p = r_ob * p + o_ob;
+  for (auto& p : outside) p = r_ob * p + o_ob;
+  auto in_roi = [&](double x, double y) {
+    const Eigen::Vector2d r = to_robot({x, y}, robot);
+    return in_box(r.x(), r.y());
+  };
   if (sensor_3d_) thin(pts, config_.map.resolution);
   const Eigen::Vector3d origin = t_ob * t_bs.translation();
 
@@ -327,7 +366,7 @@ EdgeEstimate EdgeTracker::process(const ScanInput& in) {
     map_.clear_along(outside, origin, config_.clear_range);
     // Voxels of one vertical column become one point: clustering is 2D.
     std::unordered_map<std::int64_t, std::size_t> column;
-    const double inv = 1.0 / config_.map.resolution;
+    const double inv = 1.0 / std::max(config_.map.resolution, config_.cluster.cell);
     std::vector<double> weight;
     for (const auto& v : map_.occupied_voxels(robot_xyz, config_.roi_radius)) {
       if (!in_roi(v.mean.x(), v.mean.y())) continue;

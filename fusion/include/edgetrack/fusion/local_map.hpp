@@ -23,11 +23,18 @@ struct LocalMapConfig {
   // Voxels farther than this from the robot (m, horizontal) are forgotten, so
   // memory does not grow with distance travelled.
   double window = 12.0;
-  // Forget every this many insertions (the sweep over the leaves is O(leaves)).
-  int forget_every = 5;
+  // Forget every this many insertions: the sweep rebuilds the tree, O(leaves),
+  // about 3 ms in 2D; in between, the map may exceed the window by the
+  // distance driven in this many scans (2 m at 10 Hz and 1 m/s).
+  int forget_every = 20;
   // Clear free space along each ray (stale and moving points disappear).
   // Off: only hits are recorded (cheaper, but nothing is ever cleared).
   bool ray_cast = true;
+  // rad: one ray per direction cell of about this angle from the sensor;
+  // the other points of the cell are marked occupied without a ray. Cost of
+  // insertion ~ rays x range / resolution, so a dense 3D scan pays for its
+  // directions, not its points; 0: a ray to every point.
+  double ray_angle = 0.02;
   // Occupancy model (probabilities): a voxel needs a few hits to be occupied,
   // a few misses to be cleared.
   double prob_hit = 0.7;

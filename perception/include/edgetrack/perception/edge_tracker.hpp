@@ -56,6 +56,13 @@ inline EdgeFitConfig default_fit() {
   return f;
 }
 
+// The map as the tracker uses it with a 2D sensor (resolution_3d for 3D).
+inline fusion::LocalMapConfig default_map() {
+  fusion::LocalMapConfig m;
+  m.resolution = 0.15;
+  return m;
+}
+
 struct TrackerConfig {
   Method method = Method::EdgeTrack;
   bool accumulate = true;       // false: scan by scan (odometry: false)
@@ -68,8 +75,13 @@ struct TrackerConfig {
   // (m): stale hits between the trunks of the followed row disappear.
   double clear_range = 8.0;
   double max_pose_jump = 3.0;   // m between consecutive poses: above, the map is reset
+  // m, the map's voxel edge for 3D sensors (map.resolution is for 2D ones):
+  // a 2D scan's trunks come out best at 0.15 m (fewer, fuller voxels, and a
+  // third of the rays' cost), a VLP-16's need 0.10 m to keep trunks apart
+  // from the canopy and weeds around them (measured on the suite: README).
+  double resolution_3d = 0.10;
   double line_threshold = 0.1;  // m, RANSAC line baseline
-  fusion::LocalMapConfig map{};
+  fusion::LocalMapConfig map = default_map();
   GroundConfig ground{};
   ClusterConfig cluster{};
   ModelConfig model{};
@@ -107,6 +119,7 @@ struct EdgeEstimate {
 
 class EdgeTracker {
  public:
+  // The map takes config.map, with resolution_3d as its resolution for a 3D sensor.
   EdgeTracker(const TrackerConfig& config, const data::Pose3& sensor_in_base, bool sensor_3d);
   EdgeEstimate process(const ScanInput& scan);
   void reset();

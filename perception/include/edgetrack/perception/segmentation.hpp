@@ -36,6 +36,13 @@ GroundResult remove_ground(const std::vector<Eigen::Vector3f>& points, const Gro
 
 struct ClusterConfig {
   double tolerance = 0.25;  // m; must stay below the gap between trunks and a row's far side
+  // m: the map's occupied voxels are merged into horizontal cells of this
+  // size (one point per cell) before clustering; models still fit the raw
+  // points. Cost of clustering ~ cells: halving the cell doubles it or more.
+  // 0 or below the map resolution: one point per voxel column (no merging).
+  // A cell that is not a multiple of the resolution aliases (1 to 4 columns
+  // per cell), which moves trunk centres: measured worse on the suite.
+  double cell = 0.0;
   int min_points = 3;
   int max_points = 100000;
 };
