@@ -30,6 +30,8 @@ cluster:
   tolerance: 0.25        # m
   min_points: 3
   max_points: 100000
+  post_min_support: 8    # raw points that keep a cluster of < min_points columns (posts, legs); 0: never
+  post_max_extent: 0.15  # m, such a cluster's largest extent
 model:
   trunk_max_extent: 1.0  # m: longer (and thin) clusters are segments
   segment_max_thickness_ratio: 0.2
@@ -39,6 +41,10 @@ model:
   circle_threshold: 0.02 # m
   line_threshold: 0.05   # m
   segment_sample: 0.15   # m between edge points along a segment
+  split_max_segments: 4  # corners: a long cluster of straight faces (L, U) -> one segment per face; 0: off
+  split_min_length: 0.4  # m, shortest face kept
+  split_max_gap: 0.3     # m along a line that breaks it into two faces
+  split_min_explained: 0.8  # fraction of the cluster's points the faces must hold, else one model
 selection:
   lateral_margin: 1.5    # m beyond |y_d|
   ahead: 14.0            # m searched ahead of the reference point
@@ -47,7 +53,9 @@ selection:
   gate_growth: 0.1       # m per m past its end
   row_gap: 1.0           # m between the near row and the next
   merge_distance: 0.3    # m: closer candidates are one structure
-  segment_max_angle: 0.7 # rad: segments more across the travel direction are dropped
+  segment_max_angle: 0.7 # rad: segments more across the structure are dropped...
+  turn_connect: 0.5      # m: ...unless they start this close to the followed segment's end and lead away (corners)
+  max_turns: 2           # corners chained per scan; 0: never
   seed_length: 5.0       # m along the robot where each scan seeds the row
   chain_step: 9.0        # m, longest step along the row
   chain_tolerance: 0.35  # m off the predicted line...

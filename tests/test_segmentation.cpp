@@ -1,4 +1,5 @@
 // Segmentation stages on point sets with known answers.
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -111,4 +112,74 @@ TEST(Ground, NoPlaneKeepsPointsByHeight) {
   const auto r = ep::remove_ground(pts);
   EXPECT_FALSE(r.found);
   EXPECT_EQ(r.kept.size(), 1u);
+}
+
+namespace {
+
+// Points every `step` m from a to b, with a small deterministic ripple.
+void add_face(std::vector<Eigen::Vector2d>& pts, const Eigen::Vector2d& a, const Eigen::Vector2d& b, double step,
+              std::mt19937& rng) {
+  std::normal_distribution<double> noise(0.0, 0.005);
+  const Eigen::Vector2d d = (b - a).normalized(), n(-d.y(), d.x());
+  for (double t = 0.0; t <= (b - a).norm(); t += step) pts.push_back(a + t * d + noise(rng) * n);
+}
+
+}  // namespace
+
+// A box's face along the path and its side: one L-shaped cluster, too thick
+// for one segment. It must come out as two segments meeting at the corner.
+TEST(Models, LShapedClusterSplitsIntoTwoSegmentsAtTheCorner) {
+  std::mt19937 rng(7);
+  std::vector<Eigen::Vector2d> pts;
+  add_face(pts, {6.0, -1.0}, {10.0, -1.0}, 0.02, rng);   // face along the path
+  add_face(pts, {10.0, -1.0}, {10.0, -3.5}, 0.02, rng);  // the side, round the corner
+  std::shuffle(pts.begin(), pts.end(), rng);             // map points have no order
+  ASSERT_EQ(ep::fit_structure(pts, {8.0, 0.0}).kind, ep::StructureModel::Kind::Trunk);  // the old answer
+  const auto models = ep::fit_structures(pts, {8.0, 0.0});
+  ASSERT_EQ(models.size(), 2u);
+  auto has_ends = [](const ep::StructureModel& m, const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
+    return ((m.a - p).norm() < 0.03 && (m.b - q).norm() < 0.03) || ((m.a - q).norm() < 0.03 && (m.b - p).norm() < 0.03);
+  };
+  int along = 0, side = 0;
+  for (const auto& m : models) {
+    EXPECT_EQ(m.kind, ep::StructureModel::Kind::Segment);
+    along += has_ends(m, {6.0, -1.0}, {10.0, -1.0});
+    side += has_ends(m, {10.0, -1.0}, {10.0, -3.5});
+    for (const auto& p : m.edge_points) EXPECT_LT(std::min(std::abs(p.y() + 1.0), std::abs(p.x() - 10.0)), 0.01);
+  }
+  EXPECT_EQ(along, 1);
+  EXPECT_EQ(side, 1);
+}
+
+TEST(Models, UShapedBlockGivesThreeSegments) {
+  std::mt19937 rng(8);
+  std::vector<Eigen::Vector2d> pts;
+  add_face(pts, {6.0, -4.4}, {6.0, -1.0}, 0.03, rng);
+  add_face(pts, {6.0, -1.0}, {10.4, -1.0}, 0.03, rng);
+  add_face(pts, {10.4, -1.0}, {10.4, -4.4}, 0.03, rng);
+  const auto models = ep::fit_structures(pts, {8.0, 0.0});
+  ASSERT_EQ(models.size(), 3u);
+  double total = 0.0;
+  for (const auto& m : models) total += (m.b - m.a).norm();
+  EXPECT_NEAR(total, 3.4 + 4.4 + 3.4, 0.05);
+}
+
+// What must not be split: a straight wall stays one segment, a filled blob of
+// canopy hits stays a trunk.
+TEST(Models, StraightWallAndCanopyBlobAreNotSplit) {
+  std::mt19937 rng(9);
+  std::vector<Eigen::Vector2d> wall;
+  add_face(wall, {0.0, 1.0}, {5.0, 1.0}, 0.01, rng);
+  const auto w = ep::fit_structures(wall, {2.5, 0.0});
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0].kind, ep::StructureModel::Kind::Segment);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Eigen::Vector2d> blob;
+  while (blob.size() < 300) {
+    const Eigen::Vector2d q(u(rng), u(rng));
+    if (q.norm() <= 1.0) blob.push_back(Eigen::Vector2d(4.0, 2.0) + 0.8 * q);
+  }
+  const auto b = ep::fit_structures(blob, {0.0, 0.0});
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_EQ(b[0].kind, ep::StructureModel::Kind::Trunk);
 }

@@ -211,3 +211,154 @@ TEST_F(BadInput, NonFinitePoseOrStampIsInvalid) {
   g.stamp = std::numeric_limits<double>::infinity();
   EXPECT_FALSE(t.process(input(g, &g.points, piece_->side, piece_->y_d)).valid);
 }
+
+// Structures that are not tree rows, built directly (no dataset): a wall
+// with a corner, a row with branches across the alley, a side switch. A 2D
+// LiDAR at the reference point (270°, 0.5°, exact ranges) ray-casts faces
+// (line segments) and trunks (circles).
+namespace {
+
+struct Scene {
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> faces;
+  std::vector<std::pair<Eigen::Vector2d, double>> trunks;
+
+  std::vector<Eigen::Vector3f> scan(const ed::Pose2& robot) const {
+    std::vector<Eigen::Vector3f> out;
+    const Eigen::Vector2d o(robot.x, robot.y);
+    for (double a = -0.75 * M_PI; a <= 0.75 * M_PI; a += M_PI / 360.0) {
+      const Eigen::Vector2d d(std::cos(robot.yaw + a), std::sin(robot.yaw + a));
+      double best = 20.0;
+      for (const auto& [p, q] : faces) {
+        const Eigen::Vector2d e = q - p, w = p - o;
+        const double den = d.x() * e.y() - d.y() * e.x();
+        if (std::abs(den) < 1e-12) continue;
+        const double t = (w.x() * e.y() - w.y() * e.x()) / den, u = (w.x() * d.y() - w.y() * d.x()) / den;
+        if (t > 0.05 && u >= 0.0 && u <= 1.0) best = std::min(best, t);
+      }
+      for (const auto& [c, r] : trunks) {
+        const Eigen::Vector2d w = o - c;
+        const double b = w.dot(d), disc = b * b - (w.squaredNorm() - r * r);
+        if (disc >= 0.0 && -b - std::sqrt(disc) > 0.05) best = std::min(best, -b - std::sqrt(disc));
+      }
+      if (best < 20.0) out.emplace_back(static_cast<float>(best * std::cos(a)), static_cast<float>(best * std::sin(a)), 0.0f);
+    }
+    return out;
+  }
+};
+
+struct Step {
+  ed::Pose2 pose;
+  ec::Side side;
+  double y_d;
+};
+
+ep::EdgeEstimate feed(ep::EdgeTracker& t, const Scene& scene, const Step& s, double stamp) {
+  const auto pts = scene.scan(s.pose);
+  return t.process({stamp, &pts, ed::Pose3{s.pose.x, s.pose.y, 0.0, 0.0, 0.0, s.pose.yaw}, s.side, s.y_d});
+}
+
+// The robot 1 m outside a wall's 90° corner (wall on its right): along y = -1
+// to x = 5, round the corner on a circle of 1 m about (5, -1), down x = 6.
+std::vector<Step> round_the_corner() {
+  std::vector<Step> path;
+  for (double x = 0.0; x < 5.0; x += 0.04) path.push_back({{x, 0.0, 0.0}, ec::Side::Right, 1.0});
+  for (double phi = 0.0; phi < 0.5 * M_PI; phi += 0.04) {
+    path.push_back({{5.0 + std::sin(phi), -1.0 + std::cos(phi), -phi}, ec::Side::Right, 1.0});
+  }
+  for (double y = -1.0; y > -4.5; y -= 0.04) path.push_back({{6.0, y, -0.5 * M_PI}, ec::Side::Right, 1.0});
+  return path;
+}
+
+}  // namespace
+
+TEST(EdgeTrackerStructures, FollowsAWallRoundA90DegreeCorner) {
+  Scene scene;
+  scene.faces = {{{-3.0, -1.0}, {5.0, -1.0}}, {{5.0, -1.0}, {5.0, -6.0}}};
+  ep::EdgeTracker t({}, ed::Pose3{}, false);
+  const auto path = round_the_corner();
+  int arc = 0, arc_valid = 0, after = 0, after_valid = 0;
+  double arc_sq = 0.0;
+  bool sees_the_turn_ahead = false;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const ed::Pose2& p = path[i].pose;
+    const auto e = feed(t, scene, path[i], 0.04 * static_cast<double>(i));
+    const bool on_arc = p.yaw < 0.0 && p.yaw > -0.5 * M_PI + 1e-9;
+    if (on_arc && p.yaw > -0.6) {
+      // Starting the turn (the face after the corner comes into view only
+      // past it): that face is already part of the edge.
+      for (const auto& q : e.edge_points) sees_the_turn_ahead = sees_the_turn_ahead || q.y() < -1.5;
+    }
+    if (on_arc) {
+      ++arc;
+      arc_valid += e.valid;
+      // The distance to a sharp corner is 1 m all round; Γ (C2) rounds the
+      // corner, so y is off by tens of cm at worst, never metres.
+      if (e.valid) {
+        EXPECT_NEAR(e.state.y, 1.0, 0.45) << "phi " << -p.yaw;
+        arc_sq += std::pow(e.state.y - 1.0, 2);
+      }
+    }
+    if (p.y < -2.5) {  // 1.5 m past the corner, along the second face
+      ++after;
+      after_valid += e.valid;
+      if (e.valid) {
+        EXPECT_NEAR(e.state.y, 1.0, 0.05) << p.y;
+        EXPECT_NEAR(e.state.theta, 0.0, ec::deg2rad(3.0)) << p.y;
+      }
+    }
+  }
+  EXPECT_TRUE(sees_the_turn_ahead);
+  ASSERT_GT(arc, 30);
+  EXPECT_GE(arc_valid, 0.9 * arc);
+  EXPECT_LT(std::sqrt(arc_sq / std::max(arc_valid, 1)), 0.2);
+  ASSERT_GT(after, 30);
+  EXPECT_EQ(after_valid, after);
+}
+
+// A branch across the alley (from a trunk towards the robot) is a thin
+// segment across the row: it is seen, and never chained into the edge.
+TEST(EdgeTrackerStructures, BranchAcrossATreeRowIsStillRejected) {
+  Scene scene;
+  for (int k = 0; k <= 8; ++k) scene.trunks.push_back({{2.5 * k, 1.5}, 0.1});
+  // 1.2 m long: a segment (a shorter one, or the tip of one half hidden, is
+  // a blob: the consensus gate's business, not this test's). Across the
+  // beams, so it hides little of the row: the trunk ahead of it still chains.
+  scene.faces = {{{10.0, 1.4}, {10.05, 0.2}}};
+  ep::EdgeTracker t({}, ed::Pose3{}, false);
+  int n = 0, valid = 0;
+  bool branch_seen = false;
+  for (double x = 0.0; x <= 8.0; x += 0.04, ++n) {
+    const auto e = feed(t, scene, {{x, 0.0, 0.0}, ec::Side::Left, -1.5}, 0.04 * n);
+    for (const auto& q : e.candidates) branch_seen = branch_seen || (q.y() > 0.5 && q.y() < 1.2);
+    for (const auto& q : e.edge_points) EXPECT_GT(q.y(), 1.3) << "x " << x;
+
+    if (!e.valid) continue;
+    ++valid;
+    EXPECT_NEAR(e.state.y, -1.5, 0.05) << "x " << x;
+    EXPECT_NEAR(e.state.theta, 0.0, ec::deg2rad(2.0)) << "x " << x;
+  }
+  EXPECT_TRUE(branch_seen);  // the branch is a structure candidate, rejected by the selection
+  EXPECT_GE(valid, 0.95 * n);
+}
+
+// The side switches mid-run (a dataset's side_schedule): the structure on
+// the new side is acquired within a few scans.
+TEST(EdgeTrackerStructures, SideSwitchReacquiresTheStructureOnTheNewSide) {
+  Scene scene;
+  scene.faces = {{{-5.0, -1.0}, {14.0, -1.0}}, {{2.0, 1.2}, {14.0, 1.2}}};
+  ep::EdgeTracker t({}, ed::Pose3{}, false);
+  int n = 0, late = 0;
+  for (double x = 0.0; x <= 7.0; x += 0.04, ++n) {
+    const bool left = x >= 3.0;
+    const auto e = feed(t, scene, {{x, 0.0, 0.0}, left ? ec::Side::Left : ec::Side::Right, left ? -1.2 : 1.0},
+                        0.04 * n);
+    if (x < 1.0 || (left && x < 3.2)) continue;  // acquisition; 5 scans after the switch
+    if (!e.valid) {
+      ++late;
+      continue;
+    }
+    EXPECT_NEAR(e.state.y, left ? -1.2 : 1.0, 0.03) << "x " << x;
+    EXPECT_NEAR(e.state.theta, 0.0, ec::deg2rad(1.0)) << "x " << x;
+  }
+  EXPECT_EQ(late, 0);
+}

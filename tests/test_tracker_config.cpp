@@ -31,6 +31,14 @@ TEST(TrackerConfig, ShippedFileEqualsTheDefaults) {
   EXPECT_EQ(c.fit.min_points, d.fit.min_points);
   EXPECT_DOUBLE_EQ(c.validity.consensus_threshold, d.validity.consensus_threshold);
   EXPECT_DOUBLE_EQ(c.validity.front_margin, d.validity.front_margin);
+  EXPECT_EQ(c.cluster.post_min_support, d.cluster.post_min_support);
+  EXPECT_DOUBLE_EQ(c.cluster.post_max_extent, d.cluster.post_max_extent);
+  EXPECT_EQ(c.model.split_max_segments, d.model.split_max_segments);
+  EXPECT_DOUBLE_EQ(c.model.split_min_length, d.model.split_min_length);
+  EXPECT_DOUBLE_EQ(c.model.split_max_gap, d.model.split_max_gap);
+  EXPECT_DOUBLE_EQ(c.model.split_min_explained, d.model.split_min_explained);
+  EXPECT_DOUBLE_EQ(c.selection.turn_connect, d.selection.turn_connect);
+  EXPECT_EQ(c.selection.max_turns, d.selection.max_turns);
 }
 
 TEST(TrackerConfig, ErrorsNameTheField) {

@@ -66,15 +66,19 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
     require(r, g, "ground.band_max", c.ground.band_max > c.ground.band_min, "must be above band_min");
   }
   if (const YAML::Node k = root["cluster"]) {
-    r.check_keys(k, "cluster", {"tolerance", "min_points", "max_points"});
+    r.check_keys(k, "cluster", {"tolerance", "min_points", "max_points", "post_min_support", "post_max_extent"});
     r.number(k, "cluster", "tolerance", c.cluster.tolerance);
     r.integer(k, "cluster", "min_points", c.cluster.min_points);
     r.integer(k, "cluster", "max_points", c.cluster.max_points);
+    r.integer(k, "cluster", "post_min_support", c.cluster.post_min_support);
+    r.number(k, "cluster", "post_max_extent", c.cluster.post_max_extent);
+    require(r, k, "cluster.post_min_support", c.cluster.post_min_support >= 0, "must be >= 0 (0: never)");
     require(r, k, "cluster.tolerance", c.cluster.tolerance > 0.0, "must be > 0");
   }
   if (const YAML::Node m = root["model"]) {
     r.check_keys(m, "model", {"trunk_max_extent", "segment_max_thickness_ratio", "radius_min", "canopy_radius_max", "radius_max", "circle_threshold", "line_threshold",
-                              "segment_sample"});
+                              "segment_sample", "split_max_segments", "split_min_length", "split_max_gap",
+                              "split_min_explained"});
     r.number(m, "model", "trunk_max_extent", c.model.trunk_max_extent);
     r.number(m, "model", "segment_max_thickness_ratio", c.model.segment_max_thickness_ratio);
     r.number(m, "model", "radius_min", c.model.radius_min);
@@ -84,10 +88,20 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
     r.number(m, "model", "line_threshold", c.model.line_threshold);
     r.number(m, "model", "segment_sample", c.model.segment_sample);
     require(r, m, "model.segment_sample", c.model.segment_sample > 0.0, "must be > 0");
+    r.integer(m, "model", "split_max_segments", c.model.split_max_segments);
+    r.number(m, "model", "split_min_length", c.model.split_min_length);
+    r.number(m, "model", "split_max_gap", c.model.split_max_gap);
+    r.number(m, "model", "split_min_explained", c.model.split_min_explained);
+    require(r, m, "model.split_max_segments", c.model.split_max_segments >= 0, "must be >= 0 (0: no split)");
+    require(r, m, "model.split_min_length", c.model.split_min_length > 0.0, "must be > 0");
+    require(r, m, "model.split_max_gap", c.model.split_max_gap > 0.0, "must be > 0");
+    require(r, m, "model.split_min_explained",
+            c.model.split_min_explained > 0.0 && c.model.split_min_explained <= 1.0, "must be in (0, 1]");
   }
   if (const YAML::Node s = root["selection"]) {
     r.check_keys(s, "selection", {"lateral_margin", "ahead", "behind", "gate", "gate_growth", "row_gap",
-                                  "merge_distance", "segment_max_angle", "seed_length", "chain_step", "chain_tolerance", "chain_tolerance_per_m"});
+                                  "merge_distance", "segment_max_angle", "seed_length", "chain_step", "chain_tolerance", "chain_tolerance_per_m",
+                                  "turn_connect", "max_turns"});
     r.number(s, "selection", "seed_length", c.selection.seed_length);
     r.number(s, "selection", "merge_distance", c.selection.merge_distance);
     r.number(s, "selection", "segment_max_angle", c.selection.segment_max_angle);
@@ -100,6 +114,10 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
     r.number(s, "selection", "gate", c.selection.gate);
     r.number(s, "selection", "gate_growth", c.selection.gate_growth);
     r.number(s, "selection", "row_gap", c.selection.row_gap);
+    r.number(s, "selection", "turn_connect", c.selection.turn_connect);
+    r.integer(s, "selection", "max_turns", c.selection.max_turns);
+    require(r, s, "selection.turn_connect", c.selection.turn_connect >= 0.0, "must be >= 0");
+    require(r, s, "selection.max_turns", c.selection.max_turns >= 0, "must be >= 0 (0: never)");
   }
   if (const YAML::Node f = root["fit"]) {
     r.check_keys(f, "fit", {"noise_sigma", "smoothing", "knot_spacing", "sample_step", "max_gap", "extrapolate",

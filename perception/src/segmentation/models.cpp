@@ -1,7 +1,9 @@
 // A structure model per cluster: RANSAC circle (PCL) for trunks and posts,
-// RANSAC line for walls, boxes and hedges.
+// RANSAC line for walls, boxes and hedges; clusters made of several straight
+// faces (corners) split into one segment per face by sequential RANSAC lines.
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include <Eigen/Eigenvalues>
 #include <pcl/ModelCoefficients.h>
@@ -58,7 +60,133 @@ bool kasa_circle(const std::vector<Eigen::Vector2d>& pts, Eigen::Vector2d& centr
   return true;
 }
 
+// Edge points every `step` m from a to b: a long wall does not outweigh a
+// short box in the curve fit by its point count.
+StructureModel segment_model(const Eigen::Vector2d& a, const Eigen::Vector2d& b, int support, double step) {
+  StructureModel m;
+  m.kind = StructureModel::Kind::Segment;
+  m.support = support;
+  m.a = a;
+  m.b = b;
+  m.centre = 0.5 * (a + b);
+  const int n = std::max(2, static_cast<int>(std::ceil((b - a).norm() / step)) + 1);
+  for (int i = 0; i < n; ++i) m.edge_points.push_back(a + (b - a) * (i / double(n - 1)));
+  return m;
+}
+
+// A straight run of points: the least-squares line through them (PCA) and
+// its extent.
+struct Face {
+  Eigen::Vector2d a, b;
+  int support = 0;
+};
+
+Face face_of(const std::vector<Eigen::Vector2d>& pts) {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : pts) mean += p;
+  mean /= static_cast<double>(pts.size());
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (const auto& p : pts) cov += (p - mean) * (p - mean).transpose();
+  const Eigen::Vector2d dir = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov).eigenvectors().col(1);
+  double lo = 1e18, hi = -1e18;
+  for (const auto& p : pts) {
+    lo = std::min(lo, (p - mean).dot(dir));
+    hi = std::max(hi, (p - mean).dot(dir));
+  }
+  return {mean + lo * dir, mean + hi * dir, static_cast<int>(pts.size())};
+}
+
+// Two faces meeting at a corner (both ends near the intersection of their
+// lines, the lines more than 30 deg apart) get the corner as their common end.
+void snap_corners(std::vector<Face>& faces, double reach) {
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    for (std::size_t j = i + 1; j < faces.size(); ++j) {
+      const Eigen::Vector2d di = (faces[i].b - faces[i].a).normalized(), dj = (faces[j].b - faces[j].a).normalized();
+      const double cross = di.x() * dj.y() - di.y() * dj.x();
+      if (std::abs(cross) < std::sin(M_PI / 6.0)) continue;
+      const Eigen::Vector2d w = faces[j].a - faces[i].a;
+      const Eigen::Vector2d x = faces[i].a + di * ((w.x() * dj.y() - w.y() * dj.x()) / cross);
+      Eigen::Vector2d* ei = (faces[i].a - x).norm() < (faces[i].b - x).norm() ? &faces[i].a : &faces[i].b;
+      Eigen::Vector2d* ej = (faces[j].a - x).norm() < (faces[j].b - x).norm() ? &faces[j].a : &faces[j].b;
+      if ((*ei - x).norm() <= reach && (*ej - x).norm() <= reach) *ei = *ej = x;
+    }
+  }
+}
+
+// Sequential RANSAC: the line with the most inliers among the points left,
+// its longest run without a gap, removed; again. Empty when fewer than two
+// faces come out or they leave too many points unexplained (not made of
+// straight faces: a canopy, a trunk with a branch).
+std::vector<Face> split_faces(const std::vector<Eigen::Vector2d>& cluster, const ModelConfig& c) {
+  std::vector<std::size_t> rest(cluster.size());
+  std::iota(rest.begin(), rest.end(), std::size_t{0});
+  std::vector<Face> faces;
+  std::size_t explained = 0;
+  std::vector<Eigen::Vector2d> pts;
+  while (static_cast<int>(faces.size()) < c.split_max_segments && rest.size() >= 5) {
+    pts.clear();
+    for (std::size_t i : rest) pts.push_back(cluster[i]);
+    pcl::ModelCoefficients co;
+    pcl::PointIndices in;
+    if (!ransac(pts, pcl::SACMODEL_LINE, c.line_threshold, 0, 0, co, in) || co.values.size() != 6) break;
+    const Eigen::Vector2d origin(co.values[0], co.values[1]);
+    const Eigen::Vector2d dir = Eigen::Vector2d(co.values[3], co.values[4]).normalized();
+    std::vector<std::pair<double, int>> along;
+    for (int k : in.indices) along.emplace_back((pts[static_cast<std::size_t>(k)] - origin).dot(dir), k);
+    std::sort(along.begin(), along.end());
+    std::size_t best0 = 0, best1 = 0, start = 0;  // longest run [best0, best1]
+    for (std::size_t k = 1; k <= along.size(); ++k) {
+      if (k == along.size() || along[k].first - along[k - 1].first > c.split_max_gap) {
+        if (along[k - 1].first - along[start].first > along[best1].first - along[best0].first) {
+          best0 = start;
+          best1 = k - 1;
+        }
+        start = k;
+      }
+    }
+    if (along.empty() || along[best1].first - along[best0].first < c.split_min_length) break;
+    std::vector<Eigen::Vector2d> run;
+    std::vector<bool> used(pts.size(), false);
+    for (std::size_t k = best0; k <= best1; ++k) {
+      const auto idx = static_cast<std::size_t>(along[k].second);
+      run.push_back(pts[idx]);
+      used[idx] = true;
+    }
+    faces.push_back(face_of(run));
+    explained += run.size();
+    std::vector<std::size_t> left;
+    for (std::size_t k = 0; k < rest.size(); ++k) {
+      if (!used[k]) left.push_back(rest[k]);
+    }
+    rest.swap(left);
+  }
+  if (faces.size() < 2 || static_cast<double>(explained) < c.split_min_explained * static_cast<double>(cluster.size())) {
+    return {};
+  }
+  snap_corners(faces, c.split_max_gap + c.line_threshold);
+  return faces;
+}
+
+double principal_extent(const std::vector<Eigen::Vector2d>& pts) {
+  const Face f = face_of(pts);
+  return (f.b - f.a).norm();
+}
+
 }  // namespace
+
+std::vector<StructureModel> fit_structures(const std::vector<Eigen::Vector2d>& cluster,
+                                           const Eigen::Vector2d& sensor, const ModelConfig& config) {
+  if (config.split_max_segments >= 2 && cluster.size() >= 10 &&
+      principal_extent(cluster) > config.trunk_max_extent) {
+    const std::vector<Face> faces = split_faces(cluster, config);
+    if (!faces.empty()) {
+      std::vector<StructureModel> out;
+      for (const Face& f : faces) out.push_back(segment_model(f.a, f.b, f.support, config.segment_sample));
+      return out;
+    }
+  }
+  return {fit_structure(cluster, sensor, config)};
+}
 
 StructureModel fit_structure(const std::vector<Eigen::Vector2d>& cluster, const Eigen::Vector2d& sensor,
                              const ModelConfig& config) {
@@ -130,14 +258,7 @@ StructureModel fit_structure(const std::vector<Eigen::Vector2d>& cluster, const 
     lo = std::min(lo, t);
     hi = std::max(hi, t);
   }
-  m.a = origin + lo * dir;
-  m.b = origin + hi * dir;
-  m.centre = 0.5 * (m.a + m.b);
-  // The segment's near surface, sampled evenly: long walls do not outweigh
-  // short boxes in the curve fit by their point count.
-  const int n = std::max(2, static_cast<int>(std::ceil((hi - lo) / config.segment_sample)) + 1);
-  for (int i = 0; i < n; ++i) m.edge_points.push_back(m.a + (m.b - m.a) * (i / double(n - 1)));
-  return m;
+  return segment_model(origin + lo * dir, origin + hi * dir, m.support, config.segment_sample);
 }
 
 }  // namespace edgetrack::perception

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <deque>
 #include <cmath>
 #include <stdexcept>
 #include <unordered_map>
@@ -141,33 +142,63 @@ EdgeFit EdgeTracker::fit(const std::vector<Eigen::Vector2d>& points, const data:
   return fit_edge_curve(points, Eigen::Vector2d(std::cos(robot.yaw), std::sin(robot.yaw)), config_.fit);
 }
 
-std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<Eigen::Vector2d>& candidates,
+std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureModel>& models,
                                                  const data::Pose2& robot, control::Side side,
                                                  double y_d) const {
   const SelectionConfig& c = config_.selection;
   const double sign = side == control::Side::Left ? 1.0 : -1.0;
+  // The previous Γ guides only while it was on this side: after a side
+  // switch (the indoor course) the old structure says nothing about the new.
+  const bool tracking = tracking_ && (last_y_ > 0.0) == (side == control::Side::Right);
   struct Cand {
     Eigen::Vector2d r;  // robot frame
     Eigen::Vector2d p;  // odom
     double n = 1.0;     // merged candidates
+    int segment = -1;   // the segment model it samples (-1: a trunk or post)
+  };
+  // How much a segment lies across the structure: against the previous Γ
+  // where the segment is near it (a structure that turned stays "along"),
+  // else against the robot's heading.
+  auto across = [&](const StructureModel& m) {
+    const Eigen::Vector2d d = m.b - m.a;
+    if (d.norm() < 1e-6) return 0.0;
+    double h = robot.yaw;
+    if (tracking) {
+      const auto proj = last_curve_.project({m.centre.x(), m.centre.y(), 0.0});
+      if (std::abs(proj.state.y) <= c.gate + c.turn_connect) h = last_curve_.heading(proj.state.s);
+    }
+    return std::abs(d.normalized().x() * std::sin(h) - d.normalized().y() * std::cos(h));
+  };
+  auto in_stretch = [&](const Eigen::Vector2d& r) {
+    return r.x() >= -c.behind && r.x() <= c.ahead && sign * r.y() > 0.0;
   };
   // Candidates on the side, in the searched stretch; two centres closer than
-  // merge_distance are one trunk split in two clusters.
+  // merge_distance are one trunk split in two clusters. Segments across the
+  // structure are kept apart: only a corner may chain them (below).
   std::vector<Cand> all;
-  for (const auto& p : candidates) {
-    const Eigen::Vector2d r = to_robot(p, robot);
-    if (r.x() < -c.behind || r.x() > c.ahead || sign * r.y() <= 0.0) continue;
-    bool merged = false;
-    for (auto& k : all) {
-      if ((k.p - p).norm() < c.merge_distance) {
-        k.n += 1.0;
-        k.p += (p - k.p) / k.n;
-        k.r += (r - k.r) / k.n;
-        merged = true;
-        break;
-      }
+  std::vector<std::size_t> crossing;
+  for (std::size_t mi = 0; mi < models.size(); ++mi) {
+    const StructureModel& m = models[mi];
+    const bool segment = m.kind == StructureModel::Kind::Segment;
+    if (segment && across(m) > std::sin(c.segment_max_angle)) {
+      crossing.push_back(mi);
+      continue;
     }
-    if (!merged) all.push_back({r, p, 1.0});
+    for (const auto& p : m.edge_points) {
+      const Eigen::Vector2d r = to_robot(p, robot);
+      if (!in_stretch(r)) continue;
+      bool merged = false;
+      for (auto& k : all) {
+        if ((k.p - p).norm() < c.merge_distance) {
+          k.n += 1.0;
+          k.p += (p - k.p) / k.n;
+          k.r += (r - k.r) / k.n;
+          merged = true;
+          break;
+        }
+      }
+      if (!merged) all.push_back({r, p, 1.0, segment ? static_cast<int>(mi) : -1});
+    }
   }
 
   // Seed: the laterally nearest group of candidates near the robot (within
@@ -175,7 +206,7 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<Eigen::Vector
   // the followed row, never the next one, which is row_gap or more further.
   // Each scan seeds afresh, so one bad fit does not carry over.
   std::vector<const Cand*> chain;
-  const double reach = std::max(std::abs(y_d), tracking_ ? std::abs(last_y_) : 0.0) + c.lateral_margin;
+  const double reach = std::max(std::abs(y_d), tracking ? std::abs(last_y_) : 0.0) + c.lateral_margin;
   std::vector<const Cand*> seeds;
   for (const auto& k : all) {
     if (std::abs(k.r.x()) <= c.seed_length && sign * k.r.y() <= reach) seeds.push_back(&k);
@@ -186,7 +217,7 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<Eigen::Vector
     if (i > 0 && sign * (seeds[i]->r.y() - seeds[i - 1]->r.y()) > c.row_gap) break;
     chain.push_back(seeds[i]);
   }
-  if (chain.empty() && tracking_) {
+  if (chain.empty() && tracking) {
     // A gap of missing trees around the robot: continue from the previous Γ
     // (extended past its end with a growing gate).
     const Eigen::Vector2d end = last_curve_.point(last_curve_.length());
@@ -205,6 +236,7 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<Eigen::Vector
   // bridged, and a previous Γ that went wrong cannot hide the trees ahead.
   std::sort(chain.begin(), chain.end(), [](const Cand* a, const Cand* b) { return a->r.x() < b->r.x(); });
   auto taken = [&](const Cand* k) { return std::find(chain.begin(), chain.end(), k) != chain.end(); };
+  bool turned = false;
   auto grow = [&](bool forward) {
     for (;;) {
       const Cand* end_pt = forward ? chain.back() : chain.front();
@@ -223,7 +255,11 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<Eigen::Vector
         }
         const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
         Eigen::Vector2d axis = eig.eigenvectors().col(1);
-        if (axis.dot(dir) < 0.0) axis = -axis;
+        // Oriented along travel; past a corner, along the chain's own last
+        // steps (the structure may run across the robot's heading there).
+        const Eigen::Vector2d span = forward ? Eigen::Vector2d(chain.back()->r - chain[chain.size() - last]->r)
+                                             : Eigen::Vector2d(chain.front()->r - chain[last - 1]->r);
+        if (axis.dot(turned && forward ? span : dir) < 0.0) axis = -axis;
         // Trust it only when the points span some length along the row.
         if (eig.eigenvalues()(1) > 0.5) dir = axis;
       }
@@ -250,6 +286,45 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<Eigen::Vector
     }
   };
   grow(true);
+  // A structure that turns: where the chain ends on a segment, a crossing
+  // segment starting at that segment's end and leading away from the robot
+  // continues it (then the chain grows on from its far end).
+  std::deque<Cand> corner;  // stable addresses for the chain's pointers
+  for (int turn = 0; turn < c.max_turns; ++turn) {
+    const Cand* end_pt = chain.back();
+    if (end_pt->segment < 0) break;
+    const StructureModel& f = models[static_cast<std::size_t>(end_pt->segment)];
+    const Eigen::Vector2d e = (f.a - end_pt->p).norm() < (f.b - end_pt->p).norm() ? f.a : f.b;
+    if ((e - end_pt->p).norm() > c.turn_connect) break;
+    std::size_t best = models.size();
+    double best_d = c.turn_connect;
+    for (std::size_t& mi : crossing) {
+      if (mi >= models.size()) continue;  // already chained
+      const StructureModel& t = models[mi];
+      const bool a_near = (t.a - e).norm() <= (t.b - e).norm();
+      const Eigen::Vector2d& near = a_near ? t.a : t.b;
+      const Eigen::Vector2d& far = a_near ? t.b : t.a;
+      const double d = (near - e).norm();
+      if (d > best_d || sign * (to_robot(far, robot).y() - to_robot(near, robot).y()) <= 0.0) continue;
+      best_d = d;
+      best = mi;
+    }
+    if (best == models.size()) break;
+    const StructureModel& t = models[best];
+    *std::find(crossing.begin(), crossing.end(), best) = models.size();
+    const bool from_a = (t.a - e).norm() <= (t.b - e).norm();
+    for (std::size_t i = 0; i < t.edge_points.size(); ++i) {
+      const Eigen::Vector2d& p = t.edge_points[from_a ? i : t.edge_points.size() - 1 - i];
+      const Eigen::Vector2d r = to_robot(p, robot);
+      if (in_stretch(r) && (p - e).norm() > 1e-6) {
+        corner.push_back({r, p, 1.0, static_cast<int>(best)});
+        chain.push_back(&corner.back());
+      }
+    }
+    if (chain.back()->segment != static_cast<int>(best)) break;  // nothing of it in the stretch
+    turned = true;
+    grow(true);
+  }
   grow(false);
   for (const Cand* k : chain) out.push_back(k->p);
   return out;
@@ -353,9 +428,11 @@ EdgeEstimate EdgeTracker::process(const ScanInput& in) {
   }
   out.times.map = ms_since(clock);
 
-  const auto clusters = euclidean_clusters(xy, config_.cluster);
+  std::vector<int> support(members.size());
+  for (std::size_t i = 0; i < members.size(); ++i) support[i] = static_cast<int>(members[i].size());
+  const auto clusters = euclidean_clusters(xy, config_.cluster, &support);
   out.times.cluster = ms_since(clock);
-  std::vector<Eigen::Vector2d> candidates;
+  std::vector<StructureModel> models;
   std::vector<Eigen::Vector2d> cluster_pts;
   for (const auto& idx : clusters) {
     cluster_pts.clear();
@@ -371,20 +448,16 @@ EdgeEstimate EdgeTracker::process(const ScanInput& in) {
       }
       cluster_pts.resize(kMaxModelPoints);
     }
-    const StructureModel m = fit_structure(cluster_pts, origin.head<2>(), config_.model);
-    if (m.kind == StructureModel::Kind::Segment) {
-      // A segment across the direction of travel (a branch reaching into the
-      // alley, the end face of a box) is not the edge to follow.
-      const Eigen::Vector2d d = (m.b - m.a).normalized();
-      const double across = std::abs(d.x() * std::sin(robot.yaw) - d.y() * std::cos(robot.yaw));
-      if (across > std::sin(config_.selection.segment_max_angle)) continue;
-    }
-    candidates.insert(candidates.end(), m.edge_points.begin(), m.edge_points.end());
+    // Segments across the travel direction are the selection's business
+    // (a corner may continue the structure, a branch may not).
+    for (StructureModel& m : fit_structures(cluster_pts, origin.head<2>(), config_.model)) models.push_back(std::move(m));
   }
+  std::vector<Eigen::Vector2d> candidates;
+  for (const auto& m : models) candidates.insert(candidates.end(), m.edge_points.begin(), m.edge_points.end());
   out.map_points = std::move(xy);
   out.times.model = ms_since(clock);
 
-  out.edge_points = select(candidates, robot, in.side, in.y_d);
+  out.edge_points = select(models, robot, in.side, in.y_d);
   out.candidates = std::move(candidates);
   out.times.select = ms_since(clock);
   if (static_cast<int>(out.edge_points.size()) < config_.validity.min_points) {

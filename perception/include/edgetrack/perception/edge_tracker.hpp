@@ -27,7 +27,17 @@ struct SelectionConfig {
   double gate_growth = 0.1;     // m of gate per m past the previous Γ's end
   double row_gap = 1.0;         // m: lateral gap that separates the near row from the next
   double merge_distance = 0.3;  // m: candidates closer than this are one structure
-  double segment_max_angle = 0.7;  // rad (40°): segments more across the travel direction are dropped
+  // rad (40°): a segment more across the structure than this (the previous
+  // Γ where it lies, else the robot's heading) is neither a seed nor a chain
+  // step: a branch reaching into the alley, a box's end face...
+  double segment_max_angle = 0.7;
+  // ...unless the structure turns there: a segment that starts within
+  // turn_connect (m) of the far end of the followed segment and leads away
+  // from the robot (a wall corner the robot rounds, the paper's B and C) is
+  // chained, up to max_turns times. A branch leads towards the robot, and a
+  // tree row ends at a trunk, not a segment. max_turns 0: never.
+  double turn_connect = 0.5;
+  int max_turns = 2;
   double seed_length = 5.0;     // m ahead and behind where each scan seeds the row
   double chain_step = 9.0;      // m: longest step when chaining along the row (gaps)
   double chain_tolerance = 0.35;       // m off the predicted line accepted per step...
@@ -113,7 +123,7 @@ class EdgeTracker {
   const TrackerConfig& config() const { return config_; }
 
  private:
-  std::vector<Eigen::Vector2d> select(const std::vector<Eigen::Vector2d>& candidates, const data::Pose2& robot,
+  std::vector<Eigen::Vector2d> select(const std::vector<StructureModel>& models, const data::Pose2& robot,
                                       control::Side side, double y_d) const;
   EdgeFit fit(const std::vector<Eigen::Vector2d>& points, const data::Pose2& robot) const;
 

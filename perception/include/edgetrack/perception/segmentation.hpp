@@ -38,11 +38,19 @@ struct ClusterConfig {
   double tolerance = 0.25;  // m; must stay below the gap between trunks and a row's far side
   int min_points = 3;
   int max_points = 100000;
+  // A thin post or shelf leg (4 cm) fills one or two voxel columns, fewer
+  // than min_points: such a cluster is kept when it is compact (within
+  // post_max_extent) and its columns hold at least post_min_support raw
+  // points (a solid return scan after scan, not a stray hit). 0: never.
+  int post_min_support = 8;
+  double post_max_extent = 0.15;  // m
 };
 
 // 2D Euclidean clusters (PCL, kd-tree). Returns indices into `points`.
+// `support`: raw points behind each point (for the post rule), optional.
 std::vector<std::vector<int>> euclidean_clusters(const std::vector<Eigen::Vector2d>& points,
-                                                 const ClusterConfig& config = {});
+                                                 const ClusterConfig& config = {},
+                                                 const std::vector<int>* support = nullptr);
 
 struct ModelConfig {
   double trunk_max_extent = 1.0;    // m: a cluster longer than this may be a segment...
@@ -53,6 +61,16 @@ struct ModelConfig {
   double circle_threshold = 0.02;   // m, circle inlier distance
   double line_threshold = 0.05;     // m, line inlier distance
   double segment_sample = 0.15;     // m between edge points along a segment
+  // Corners. A cluster longer than trunk_max_extent that one line does not
+  // hold (a box's face and its side, a wall round a corner: an L or a U) is
+  // split by sequential RANSAC lines (PCL) into straight segments, ends
+  // meeting at a corner snapped together. Taken only when the segments hold
+  // split_min_explained of the points, so a blob of canopy stays a trunk.
+  // Cost: up to split_max_segments RANSAC runs on the cluster (<= 300 points).
+  int split_max_segments = 4;          // 0 disables the split
+  double split_min_length = 0.4;       // m: a shorter run of a line is not a segment
+  double split_max_gap = 0.3;          // m along a line that breaks it into two runs
+  double split_min_explained = 0.8;    // fraction of the cluster's points
 };
 
 struct StructureModel {
@@ -70,5 +88,10 @@ struct StructureModel {
 // centroid is biased towards the sensor: a RANSAC circle recovers the centre.
 StructureModel fit_structure(const std::vector<Eigen::Vector2d>& cluster, const Eigen::Vector2d& sensor,
                              const ModelConfig& config = {});
+
+// The models of one cluster: several segments when it is made of straight
+// faces meeting at corners (split above), else the one of fit_structure.
+std::vector<StructureModel> fit_structures(const std::vector<Eigen::Vector2d>& cluster,
+                                           const Eigen::Vector2d& sensor, const ModelConfig& config = {});
 
 }  // namespace edgetrack::perception
