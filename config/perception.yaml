@@ -30,7 +30,7 @@ cluster:
   tolerance: 0.25        # m
   min_points: 3
   max_points: 100000
-  post_min_support: 8    # raw points that keep a cluster of < min_points columns (posts, legs); 0: never
+  post_min_support: 0    # raw points that keep a cluster of < min_points columns (posts, legs); 0: never
   post_max_extent: 0.15  # m, such a cluster's largest extent
 model:
   trunk_max_extent: 1.0  # m: longer (and thin) clusters are segments
@@ -42,7 +42,7 @@ model:
   line_threshold: 0.05   # m
   segment_sample: 0.15   # m between edge points along a segment
   split_max_segments: 4  # corners: a long cluster of straight faces (L, U) -> one segment per face; 0: off
-  split_min_length: 0.4  # m, shortest face kept
+  split_min_length: 0.8  # m, shortest face kept
   split_max_gap: 0.3     # m along a line that breaks it into two faces
   split_min_explained: 0.8  # fraction of the cluster's points the faces must hold, else one model
 selection:

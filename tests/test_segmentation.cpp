@@ -183,3 +183,19 @@ TEST(Models, StraightWallAndCanopyBlobAreNotSplit) {
   ASSERT_EQ(b.size(), 1u);
   EXPECT_EQ(b[0].kind, ep::StructureModel::Kind::Trunk);
 }
+
+// A 4 cm shelf leg fills one voxel column: kept only when solidly supported
+// (raw points behind the column) and the post rule is on.
+TEST(Clusters, SmallClusterIsAPostOnlyWithEnoughSupport) {
+  const std::vector<Eigen::Vector2d> pts = {{1.0, 1.0}, {3.0, 1.0}, {3.05, 1.02}, {5.0, 0.0}, {5.1, 0.0}, {5.2, 0.0}};
+  const std::vector<int> support = {8, 1, 2, 1, 1, 1};
+  ep::ClusterConfig off;
+  EXPECT_EQ(ep::euclidean_clusters(pts, off, &support).size(), 1u);  // only the 3-column cluster
+  ep::ClusterConfig on;
+  on.post_min_support = 8;
+  const auto c = ep::euclidean_clusters(pts, on, &support);
+  ASSERT_EQ(c.size(), 2u);  // + the leg at (1, 1); the stray pair at x = 3 holds 3 raw points
+  bool leg = false;
+  for (const auto& k : c) leg = leg || (k.size() == 1 && k[0] == 0);
+  EXPECT_TRUE(leg);
+}

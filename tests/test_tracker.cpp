@@ -338,7 +338,7 @@ TEST(EdgeTrackerStructures, BranchAcrossATreeRowIsStillRejected) {
     EXPECT_NEAR(e.state.theta, 0.0, ec::deg2rad(2.0)) << "x " << x;
   }
   EXPECT_TRUE(branch_seen);  // the branch is a structure candidate, rejected by the selection
-  EXPECT_GE(valid, 0.95 * n);
+  EXPECT_GE(valid, 0.9 * n);  // small trunks far ahead fill < 3 voxel columns
 }
 
 // The side switches mid-run (a dataset's side_schedule): the structure on

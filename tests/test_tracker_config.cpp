@@ -41,6 +41,18 @@ TEST(TrackerConfig, ShippedFileEqualsTheDefaults) {
   EXPECT_EQ(c.selection.max_turns, d.selection.max_turns);
 }
 
+// The indoor profile is the shipped file with the two documented changes.
+TEST(TrackerConfig, IndoorProfileKeepsPostsAndDropsTheConsensusGate) {
+  const auto c = ea::load_tracker_config(std::string(EDGETRACK_SOURCE_DIR) + "/config/perception-indoor.yaml");
+  const edgetrack::perception::TrackerConfig d;
+  EXPECT_EQ(c.cluster.post_min_support, 8);
+  EXPECT_DOUBLE_EQ(c.validity.consensus_threshold, 0.0);
+  EXPECT_EQ(c.model.split_max_segments, d.model.split_max_segments);
+  EXPECT_DOUBLE_EQ(c.selection.turn_connect, d.selection.turn_connect);
+  EXPECT_DOUBLE_EQ(c.cluster.tolerance, d.cluster.tolerance);
+  EXPECT_DOUBLE_EQ(c.fit.noise_sigma, d.fit.noise_sigma);
+}
+
 TEST(TrackerConfig, ErrorsNameTheField) {
   auto error_of = [](const std::string& yaml) {
     try {
@@ -51,6 +63,8 @@ TEST(TrackerConfig, ErrorsNameTheField) {
     return std::string();
   };
   EXPECT_THAT(error_of("map: {resolution: 0}\n"), HasSubstr("map.resolution"));
+  EXPECT_THAT(error_of("model: {split_min_explained: 1.5}\n"), HasSubstr("model.split_min_explained"));
+  EXPECT_THAT(error_of("selection: {max_turns: -1}\n"), HasSubstr("selection.max_turns"));
   EXPECT_THAT(error_of("map:\n  resolutoin: 0.1\n"), HasSubstr("p.yaml:2: map.resolutoin: unknown key"));
   EXPECT_THAT(error_of("method: magic\n"), HasSubstr("unknown method 'magic'"));
   EXPECT_THAT(error_of("cluster: {min_points: 2.5}\n"), HasSubstr("expected an integer"));

@@ -172,12 +172,25 @@ double principal_extent(const std::vector<Eigen::Vector2d>& pts) {
   return (f.b - f.a).norm();
 }
 
+// Width / length (standard deviations across / along), as fit_structure.
+double thickness(const std::vector<Eigen::Vector2d>& pts) {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : pts) mean += p;
+  mean /= static_cast<double>(pts.size());
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (const auto& p : pts) cov += (p - mean) * (p - mean).transpose();
+  const Eigen::Vector2d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov).eigenvalues();
+  return std::sqrt(std::max(ev(0), 0.0) / std::max(ev(1), 1e-12));
+}
+
 }  // namespace
 
 std::vector<StructureModel> fit_structures(const std::vector<Eigen::Vector2d>& cluster,
                                            const Eigen::Vector2d& sensor, const ModelConfig& config) {
-  if (config.split_max_segments >= 2 && cluster.size() >= 10 &&
-      principal_extent(cluster) > config.trunk_max_extent) {
+  // Only clusters too thick for one segment: a thin one (a wall, a hedge
+  // face) keeps its one segment, so vegetation is not cut into faces.
+  if (config.split_max_segments >= 2 && cluster.size() >= 10 && principal_extent(cluster) > config.trunk_max_extent &&
+      thickness(cluster) > config.segment_max_thickness_ratio) {
     const std::vector<Face> faces = split_faces(cluster, config);
     if (!faces.empty()) {
       std::vector<StructureModel> out;

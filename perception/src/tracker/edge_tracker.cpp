@@ -156,18 +156,21 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureMode
     double n = 1.0;     // merged candidates
     int segment = -1;   // the segment model it samples (-1: a trunk or post)
   };
-  // How much a segment lies across the structure: against the previous Γ
-  // where the segment is near it (a structure that turned stays "along"),
-  // else against the robot's heading.
+  // How much a segment lies across the structure: the less of its angle to
+  // the robot's heading and, where the segment is near the previous Γ, to Γ
+  // there (a structure that turned a corner stays "along" while the robot
+  // turns with it).
   auto across = [&](const StructureModel& m) {
     const Eigen::Vector2d d = m.b - m.a;
     if (d.norm() < 1e-6) return 0.0;
-    double h = robot.yaw;
+    const Eigen::Vector2d u = d.normalized();
+    auto sin_to = [&](double h) { return std::abs(u.x() * std::sin(h) - u.y() * std::cos(h)); };
+    double s = sin_to(robot.yaw);
     if (tracking) {
       const auto proj = last_curve_.project({m.centre.x(), m.centre.y(), 0.0});
-      if (std::abs(proj.state.y) <= c.gate + c.turn_connect) h = last_curve_.heading(proj.state.s);
+      if (std::abs(proj.state.y) <= c.gate + c.turn_connect) s = std::min(s, sin_to(last_curve_.heading(proj.state.s)));
     }
-    return std::abs(d.normalized().x() * std::sin(h) - d.normalized().y() * std::cos(h));
+    return s;
   };
   auto in_stretch = [&](const Eigen::Vector2d& r) {
     return r.x() >= -c.behind && r.x() <= c.ahead && sign * r.y() > 0.0;

@@ -41,8 +41,10 @@ struct ClusterConfig {
   // A thin post or shelf leg (4 cm) fills one or two voxel columns, fewer
   // than min_points: such a cluster is kept when it is compact (within
   // post_max_extent) and its columns hold at least post_min_support raw
-  // points (a solid return scan after scan, not a stray hit). 0: never.
-  int post_min_support = 8;
+  // points (a solid return scan after scan, not a stray hit). 0: never (the
+  // default: on tree rows it also keeps weeds and stray voxels, gaps-2d
+  // 2.11 -> 2.35 cm; config/perception-indoor.yaml sets 8).
+  int post_min_support = 0;
   double post_max_extent = 0.15;  // m
 };
 
@@ -61,14 +63,14 @@ struct ModelConfig {
   double circle_threshold = 0.02;   // m, circle inlier distance
   double line_threshold = 0.05;     // m, line inlier distance
   double segment_sample = 0.15;     // m between edge points along a segment
-  // Corners. A cluster longer than trunk_max_extent that one line does not
-  // hold (a box's face and its side, a wall round a corner: an L or a U) is
+  // Corners. A cluster longer than trunk_max_extent and too thick for one
+  // segment (a box's face and its side, a wall round a corner: an L or a U) is
   // split by sequential RANSAC lines (PCL) into straight segments, ends
   // meeting at a corner snapped together. Taken only when the segments hold
   // split_min_explained of the points, so a blob of canopy stays a trunk.
   // Cost: up to split_max_segments RANSAC runs on the cluster (<= 300 points).
   int split_max_segments = 4;          // 0 disables the split
-  double split_min_length = 0.4;       // m: a shorter run of a line is not a segment
+  double split_min_length = 0.8;       // m: a shorter run is not a face (0.4 cut trunks with branches on foliage-2d)
   double split_max_gap = 0.3;          // m along a line that breaks it into two runs
   double split_min_explained = 0.8;    // fraction of the cluster's points
 };

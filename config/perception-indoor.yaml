@@ -1,0 +1,88 @@
+# edgetrack perception configuration for indoor structures (boxes, walls,
+# shelf legs: the paper's indoor course), scan2edge/follow --config. It is
+# config/perception.yaml with two changes, both for what tree rows do not have
+# (docs/perception.md, "Indoor profile"):
+#  - cluster.post_min_support 8: shelf legs (4 cm, one voxel column) are kept;
+#  - validity.consensus_threshold 0: no quadratic consensus gate (it holds
+#    |c| <= 0.1 1/m and cuts corners and the R 3 m circle of legs; it is there
+#    for weeds and branch tips beside tree rows).
+# Every key is optional: a missing one takes the default written here; an
+# unknown key or a bad value is an error naming the file, line and field.
+# What each knob buys and costs: docs/perception.md and docs/edge_fit.md.
+method: edgetrack        # edgetrack | poly2 | line
+accumulate: true         # false: scan by scan (forced when meta.yaml says odometry: false)
+roi_extra_width: 1.0     # m beyond |y_d| + selection.lateral_margin, both sides
+roi_radius: 25.0         # m, coarse bound of the map query
+clear_range: 8.0         # m: rays to points outside the ROI clear free space this far
+max_pose_jump: 3.0       # m between consecutive poses; more resets the map
+line_threshold: 0.1      # m, RANSAC line baseline
+map:
+  resolution: 0.10       # m
+  max_range: 20.0        # m
+  window: 12.0           # m kept around the robot
+  forget_every: 5        # insertions between forgetting sweeps
+  ray_cast: true
+  prob_hit: 0.7
+  prob_miss: 0.4
+  occupancy_threshold: 0.5
+  raw_points_per_voxel: 8
+ground:                  # 3D only
+  distance: 0.08         # m, RANSAC plane inlier distance
+  iterations: 100
+  max_slope_deg: 25.0
+  voxel: 0.15            # m, thinning before RANSAC
+  band_min: 0.25         # m above the plane: kept band (trunks)
+  band_max: 1.1
+cluster:
+  tolerance: 0.25        # m
+  min_points: 3
+  max_points: 100000
+  post_min_support: 8    # raw points that keep a cluster of < min_points columns (posts, legs); 0: never
+  post_max_extent: 0.15  # m, such a cluster's largest extent
+model:
+  trunk_max_extent: 1.0  # m: longer (and thin) clusters are segments
+  segment_max_thickness_ratio: 0.2
+  radius_min: 0.02       # m, RANSAC circle
+  radius_max: 0.3
+  canopy_radius_max: 1.2 # m, Kasa arc taken as a canopy around a trunk
+  circle_threshold: 0.02 # m
+  line_threshold: 0.05   # m
+  segment_sample: 0.15   # m between edge points along a segment
+  split_max_segments: 4  # corners: a long cluster of straight faces (L, U) -> one segment per face; 0: off
+  split_min_length: 0.8  # m, shortest face kept
+  split_max_gap: 0.3     # m along a line that breaks it into two faces
+  split_min_explained: 0.8  # fraction of the cluster's points the faces must hold, else one model
+selection:
+  lateral_margin: 1.5    # m beyond |y_d|
+  ahead: 14.0            # m searched ahead of the reference point
+  behind: 6.0            # m behind it
+  gate: 0.5              # m around the previous edge (gaps of missing trees)
+  gate_growth: 0.1       # m per m past its end
+  row_gap: 1.0           # m between the near row and the next
+  merge_distance: 0.3    # m: closer candidates are one structure
+  segment_max_angle: 0.7 # rad: segments more across the structure are dropped...
+  turn_connect: 0.5      # m: ...unless they start this close to the followed segment's end and lead away (corners)
+  max_turns: 2           # corners chained per scan; 0: never
+  seed_length: 5.0       # m along the robot where each scan seeds the row
+  chain_step: 9.0        # m, longest step along the row
+  chain_tolerance: 0.35  # m off the predicted line...
+  chain_tolerance_per_m: 0.04  # ...plus this per metre of step
+fit:
+  noise_sigma: 0.03      # m, scatter of edge points across the edge: sets the stiffness
+  smoothing: -1.0        # < 0: from noise_sigma (docs/edge_fit.md)
+  min_bandwidth: 1.0     # m
+  max_bandwidth: 40.0    # m
+  knot_spacing: 0.5      # m
+  sample_step: 0.1       # m
+  max_gap: 18.0          # m, longest gap bridged
+  extrapolate: 3.0       # m past the first/last point
+  outlier_k: 4.0
+  outlier_min: 0.12      # m
+  min_points: 3
+validity:
+  min_points: 3
+  front_margin: 0.6      # m past the last edge point: then invalid (row end)
+  back_margin: 4.0       # m before the first one
+  max_rms: 0.25          # m
+  outlier_min: 0.12      # m
+  consensus_threshold: 0.0   # m; 0 disables the quadratic consensus gate
