@@ -19,6 +19,7 @@ option(EDGETRACK_BUILD_APPS "Build the edgetrack command-line tool" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(EdgetrackWarnings)
+include(EdgetrackSanitize)
 include(EdgetrackDependencies)
 include(GNUInstallDirs)
 
@@ -35,6 +36,8 @@ endif()
 if(EDGETRACK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  # Fuzz targets: corpus replay tests always, libFuzzer executables with EDGETRACK_FUZZ.
+  add_subdirectory(fuzz)
 endif()
 
 include(EdgetrackExport)

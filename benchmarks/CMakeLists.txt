@@ -11,3 +11,9 @@ edgetrack_set_warnings(bench_lidar)
 add_executable(bench_edge_fit bench_edge_fit.cpp)
 target_link_libraries(bench_edge_fit PRIVATE edgetrack::perception benchmark::benchmark)
 edgetrack_set_warnings(bench_edge_fit)
+# Soak run (docs/hardening.md): build/bin/soak --minutes 60. Not a benchmark of
+# speed; a long run that reports memory and tracking along a row that never repeats.
+add_executable(soak soak.cpp)
+target_link_libraries(soak PRIVATE edgetrack::perception edgetrack::world CLI11::CLI11 pcl_common)
+target_include_directories(soak SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+edgetrack_set_warnings(soak)

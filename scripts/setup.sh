@@ -8,6 +8,8 @@ PACKAGES=(
   libeigen3-dev libpcl-dev libopencv-dev liboctomap-dev libcgal-dev
   libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  # sanitizer + libFuzzer build (scripts/test_sanitize.sh)
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

@@ -65,3 +65,8 @@ target_link_libraries(test_follow PRIVATE edgetrack_app_common)
 
 edgetrack_add_test(test_tracker_config test_tracker_config.cpp)
 target_link_libraries(test_tracker_config PRIVATE edgetrack_app_common)
+
+# Hardening (issue 6): findings of the sanitizers, fuzzers and soak run.
+edgetrack_add_test(test_hardening test_hardening.cpp)
+target_link_libraries(test_hardening PRIVATE edgetrack::fusion edgetrack::dataset)
+target_include_directories(test_hardening PRIVATE ${CMAKE_SOURCE_DIR}/data/src/dataset)

@@ -30,7 +30,72 @@ struct LocalMap::Impl {
   octomap::OcTree tree;
   std::unordered_map<octomap::OcTreeKey, Mean, octomap::OcTreeKey::KeyHash> means;
   int insertions = 0;
+  // OctoMap keys are 16 bits: at 0.10 m the tree spans only +-3276.8 m around
+  // its origin and silently drops everything beyond (a long drive, odometry
+  // in UTM coordinates). The tree therefore works relative to `anchor` (odom,
+  // a whole number of voxels), which moves to the robot whenever the robot is
+  // more than config.recentre_distance from it. Means and raw points stay in odom.
+  Eigen::Vector2d anchor = Eigen::Vector2d::Zero();
+  bool anchored = false;
+  octomap::point3d local(double x, double y, double z) const {
+    return {static_cast<float>(x - anchor.x()), static_cast<float>(y - anchor.y()),
+            static_cast<float>(z)};
+  }
+  // Keeps the finest leaves and the means within `window` of `robot` (odom),
+  // their keys moved by -shift voxels.
+  void rebuild(const LocalMapConfig& c, const Eigen::Vector3d& robot, const Eigen::Vector2i& shift);
 };
+
+void LocalMap::Impl::rebuild(const LocalMapConfig& c, const Eigen::Vector3d& robot,
+                             const Eigen::Vector2i& shift) {
+  const double w2 = c.window * c.window;
+  auto far = [&](double x, double y) {  // odom
+    const double dx = x - robot.x(), dy = y - robot.y();
+    return dx * dx + dy * dy > w2;
+  };
+  auto moved = [&](octomap::OcTreeKey key, bool& ok) {
+    for (int i = 0; i < 2; ++i) {
+      const int k = static_cast<int>(key[static_cast<unsigned>(i)]) - shift[i];
+      ok = ok && k >= 0 && k <= 0xFFFF;
+      key[static_cast<unsigned>(i)] = static_cast<octomap::key_type>(ok ? k : 0);
+    }
+    return key;
+  };
+  // OctoMap's deleteNode() trips an assertion in Debian's build when it
+  // removes the last child of a node (OctoMap issues #283, #287), so the tree
+  // is rebuilt with the leaves inside the window instead. Finest-depth leaves
+  // keep their log-odds; coarser (pruned, homogeneous free) leaves are
+  // dropped and become unknown again, which only costs a re-observation.
+  auto kept = std::make_unique<octomap::OcTree>(c.resolution);
+  kept->setProbHit(c.prob_hit);
+  kept->setProbMiss(c.prob_miss);
+  kept->setOccupancyThres(c.occupancy_threshold);
+  const unsigned finest = tree.getTreeDepth();
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    if (it.getDepth() != finest || far(it.getX() + anchor.x(), it.getY() + anchor.y())) continue;
+    bool ok = true;
+    const octomap::OcTreeKey key = moved(it.getKey(), ok);
+    if (ok) kept->setNodeValue(key, it->getLogOdds(), true);
+  }
+  kept->updateInnerOccupancy();
+  tree.swapContent(*kept);
+  if (shift.isZero()) {
+    for (auto it = means.begin(); it != means.end();) {
+      const Eigen::Vector3d m = it->second.sum / it->second.count;
+      it = far(m.x(), m.y()) ? means.erase(it) : std::next(it);
+    }
+  } else {
+    decltype(means) moved_means;
+    for (auto& [key, m] : means) {
+      const Eigen::Vector3d mean = m.sum / m.count;
+      bool ok = !far(mean.x(), mean.y());
+      const octomap::OcTreeKey k = moved(key, ok);
+      if (ok) moved_means.emplace(k, std::move(m));
+    }
+    means.swap(moved_means);
+  }
+  anchor += shift.cast<double>() * c.resolution;
+}
 
 LocalMap::LocalMap(const LocalMapConfig& config) : config_(config), impl_(std::make_unique<Impl>(config)) {}
 LocalMap::~LocalMap() = default;
@@ -39,15 +104,36 @@ LocalMap& LocalMap::operator=(LocalMap&&) noexcept = default;
 
 void LocalMap::insert(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3d& origin) {
   if (!origin.allFinite()) return;
+  // Beyond 1e9 m (no odometry frame is that large) voxel counts would overflow.
+  if (std::abs(origin.x()) > 1e9 || std::abs(origin.y()) > 1e9) return;
+  Impl& im = *impl_;
+  if (!im.anchored || (origin.head<2>() - im.anchor).norm() > config_.recentre_distance) {
+    const double r = config_.resolution;
+    const Eigen::Vector2d target(std::round(origin.x() / r) * r, std::round(origin.y() / r) * r);
+    if (!im.anchored || (im.tree.size() == 0 && im.means.empty())) {
+      im.anchor = target;
+    } else {
+      const Eigen::Vector2i shift(static_cast<int>(std::lround((target.x() - im.anchor.x()) / r)),
+                                  static_cast<int>(std::lround((target.y() - im.anchor.y()) / r)));
+      if (std::abs(shift.x()) > 0xFFFF || std::abs(shift.y()) > 0xFFFF) {
+        clear();  // a jump far beyond the tree: nothing of the map survives anyway
+        im.anchor = target;
+      } else {
+        im.rebuild(config_, origin, shift);
+      }
+    }
+    im.anchored = true;
+  }
   octomap::Pointcloud cloud;
   cloud.reserve(points.size());
   const double max2 = config_.max_range * config_.max_range;
   for (const Eigen::Vector3f& p : points) {
     if (!p.allFinite()) continue;
     if ((p.cast<double>() - origin).squaredNorm() > max2) continue;
-    cloud.push_back(p.x(), p.y(), p.z());
+    const octomap::point3d q = im.local(p.x(), p.y(), p.z());
     octomap::OcTreeKey key;
-    if (!impl_->tree.coordToKeyChecked(p.x(), p.y(), p.z(), key)) continue;
+    if (!impl_->tree.coordToKeyChecked(q, key)) continue;
+    cloud.push_back(q);
     Mean& m = impl_->means[key];
     if (m.count >= kMaxWeight) {
       m.sum *= (kMaxWeight - 1.0) / m.count;
@@ -63,8 +149,7 @@ void LocalMap::insert(const std::vector<Eigen::Vector3f>& points, const Eigen::V
       m.next = (m.next + 1) % cap;
     }
   }
-  const octomap::point3d o(static_cast<float>(origin.x()), static_cast<float>(origin.y()),
-                           static_cast<float>(origin.z()));
+  const octomap::point3d o = im.local(origin.x(), origin.y(), origin.z());
   if (config_.ray_cast) {
     // discretize = true: one ray per end voxel, not per point (many points of
     // a dense scan share a voxel).
@@ -78,14 +163,13 @@ void LocalMap::insert(const std::vector<Eigen::Vector3f>& points, const Eigen::V
 
 void LocalMap::clear_along(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3d& origin,
                            double range) {
-  if (!config_.ray_cast || !origin.allFinite() || !(range > 0.0)) return;
+  if (!config_.ray_cast || !origin.allFinite() || !(range > 0.0) || !impl_->anchored) return;
   octomap::Pointcloud cloud;
   cloud.reserve(points.size());
   for (const Eigen::Vector3f& p : points) {
-    if (p.allFinite()) cloud.push_back(p.x(), p.y(), p.z());
+    if (p.allFinite()) cloud.push_back(impl_->local(p.x(), p.y(), p.z()));
   }
-  const octomap::point3d o(static_cast<float>(origin.x()), static_cast<float>(origin.y()),
-                           static_cast<float>(origin.z()));
+  const octomap::point3d o = impl_->local(origin.x(), origin.y(), origin.z());
   // With maxrange, OctoMap casts rays longer than it as free space only, up to
   // maxrange: no endpoint is marked occupied. Shorter rays would mark their end
   // occupied, so pull every point out beyond the range first.
@@ -99,31 +183,7 @@ void LocalMap::clear_along(const std::vector<Eigen::Vector3f>& points, const Eig
 }
 
 void LocalMap::forget_far_from(const Eigen::Vector3d& robot) {
-  const double w2 = config_.window * config_.window;
-  auto far = [&](double x, double y) {
-    const double dx = x - robot.x(), dy = y - robot.y();
-    return dx * dx + dy * dy > w2;
-  };
-  // OctoMap's deleteNode() trips an assertion in Debian's build when it
-  // removes the last child of a node (OctoMap issues #283, #287), so the tree
-  // is rebuilt with the leaves inside the window instead. Finest-depth leaves
-  // keep their log-odds; coarser (pruned, homogeneous free) leaves are
-  // dropped and become unknown again, which only costs a re-observation.
-  auto kept = std::make_unique<octomap::OcTree>(config_.resolution);
-  kept->setProbHit(config_.prob_hit);
-  kept->setProbMiss(config_.prob_miss);
-  kept->setOccupancyThres(config_.occupancy_threshold);
-  const unsigned finest = impl_->tree.getTreeDepth();
-  for (auto it = impl_->tree.begin_leafs(), end = impl_->tree.end_leafs(); it != end; ++it) {
-    if (it.getDepth() != finest || far(it.getX(), it.getY())) continue;
-    kept->setNodeValue(it.getKey(), it->getLogOdds(), true);
-  }
-  kept->updateInnerOccupancy();
-  impl_->tree.swapContent(*kept);
-  for (auto it = impl_->means.begin(); it != impl_->means.end();) {
-    const Eigen::Vector3d c = it->second.sum / it->second.count;
-    it = far(c.x(), c.y()) ? impl_->means.erase(it) : std::next(it);
-  }
+  impl_->rebuild(config_, robot, Eigen::Vector2i::Zero());
 }
 
 std::vector<Eigen::Vector3f> LocalMap::occupied_points(const Eigen::Vector3d& centre, double radius,
@@ -161,6 +221,7 @@ std::vector<OccupiedVoxel> LocalMap::occupied_voxels(const Eigen::Vector3d& cent
 void LocalMap::clear() {
   impl_->tree.clear();
   impl_->means.clear();
+  impl_->anchored = false;
 }
 
 std::size_t LocalMap::leaf_count() const { return impl_->tree.getNumLeafNodes(); }

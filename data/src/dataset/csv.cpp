@@ -38,6 +38,11 @@ std::vector<Row> read(const std::string& dir, const std::string& name,
   const std::filesystem::path path = std::filesystem::path(dir) / name;
   std::ifstream is(path);
   if (!is) throw DatasetError(name, 0, "missing or unreadable");
+  return parse(is, name, columns);
+}
+
+std::vector<Row> parse(std::istream& is, const std::string& name,
+                       const std::vector<std::string>& columns) {
   std::string line;
   std::size_t n = 0;
   if (!std::getline(is, line))

@@ -18,6 +18,10 @@ struct Row {
 // row must have at least columns.size() fields. Blank lines are skipped.
 std::vector<Row> read(const std::string& dir, const std::string& name,
                       const std::vector<std::string>& columns);
+// The same from a stream already open on the file `name` (fuzz targets feed
+// bytes from memory through this).
+std::vector<Row> parse(std::istream& is, const std::string& name,
+                       const std::vector<std::string>& columns);
 
 // A finite number, or a DatasetError naming the file, line and column.
 double number(const std::string& file, const Row& row, std::size_t col,

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace edgetrack::data {
 namespace {
@@ -69,9 +70,17 @@ SideChange side_at(const DatasetMeta& meta, double stamp) {
 DatasetMeta read_meta(const std::string& dir) {
   const auto path = std::filesystem::path(dir) / kFile;
   if (!std::filesystem::exists(path)) throw DatasetError(kFile, 0, "missing");
+  std::ifstream is(path, std::ios::binary);
+  std::ostringstream text;
+  text << is.rdbuf();
+  if (!is) throw DatasetError(kFile, 0, "unreadable");
+  return parse_meta(text.str());
+}
+
+DatasetMeta parse_meta(const std::string& text) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path.string());
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw DatasetError(kFile, static_cast<std::size_t>(e.mark.line) + 1, "YAML syntax: " + e.msg);
   } catch (const YAML::Exception& e) {

@@ -12,12 +12,21 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "edgetrack/data/dataset.hpp"
 
 namespace edgetrack::data {
 namespace {
+
+// Sanity bounds, checked before PCL allocates WIDTH x HEIGHT x point size
+// bytes (fuzz_pcd: "COUNT 1 1 1 88888881" made PCL allocate and clear 1 GB for
+// a 3-point file). A 128-beam scan has ~2.6e5 points of ~50 bytes.
+constexpr long kMaxPoints = 100'000'000;
+constexpr std::size_t kMaxPointBytes = 65'536;
+// LZF expands at most ~88x (a 3-byte back reference covers 264 bytes).
+constexpr std::size_t kMaxLzfRatio = 100;
 
 struct PcdHeader {
   std::vector<std::string> fields;
@@ -32,6 +41,31 @@ struct PcdHeader {
     return n;
   }
 };
+
+// PCL 1.13's header parser does not stop at the DATA line: it goes on reading
+// lines while they are empty, comments or VERSION, and parses a line starting
+// with a header keyword as header, even inside a binary body (fuzz_pcd: a
+// body starting with "COLUMNS" re-sized the fields and PCL crashed). Such a
+// file is refused before PCL sees it.
+void check_after_data(std::istream& is, const std::function<DatasetError(const std::string&)>& err) {
+  static const char* kKeywords[] = {"FIELDS", "COLUMNS", "SIZE",   "TYPE", "COUNT", "WIDTH",
+                                    "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+  std::string line;
+  while (std::getline(is, line)) {
+    if (line.empty()) continue;
+    std::istringstream ls(line);
+    std::string token;
+    ls >> token;
+    if (token.rfind('#', 0) == 0 || token.rfind("VERSION", 0) == 0) continue;
+    for (const char* k : kKeywords) {
+      if (token.rfind(k, 0) == 0) {
+        throw err(std::string("the body starts with the header keyword '") + k +
+                  "' (a header line after DATA)");
+      }
+    }
+    return;
+  }
+}
 
 template <typename T>
 std::vector<T> values(std::istringstream& is) {
@@ -68,6 +102,7 @@ PcdHeader parse_header(const std::string& path, std::ifstream& is) {
     } else if (key == "WIDTH" || key == "HEIGHT" || key == "POINTS") {
       long v = -1;
       if (!(ls >> v) || v < 0) throw err(n, key + " must be a non-negative integer");
+      if (v > kMaxPoints) throw err(n, key + " = " + std::to_string(v) + " exceeds " + std::to_string(kMaxPoints));
       (key == "WIDTH" ? h.width : key == "HEIGHT" ? h.height : h.points) = v;
     } else if (key == "DATA") {
       ls >> h.data;
@@ -75,6 +110,7 @@ PcdHeader parse_header(const std::string& path, std::ifstream& is) {
         throw err(n, "DATA must be ascii, binary or binary_compressed, got '" + h.data + "'");
       }
       h.data_offset = static_cast<std::size_t>(is.tellg());
+      check_after_data(is, [&](const std::string& what) { return err(n + 1, what); });
       break;
     } else {
       throw err(n, "unknown header line '" + line.substr(0, 40) + "'");
@@ -88,12 +124,18 @@ PcdHeader parse_header(const std::string& path, std::ifstream& is) {
       h.count.size() != h.fields.size()) {
     throw err(0, "FIELDS, SIZE, TYPE and COUNT have different lengths");
   }
+  std::size_t point_bytes = 0;
   for (std::size_t i = 0; i < h.fields.size(); ++i) {
     const int s = h.size[i];
     const char t = h.type[i];
     if ((t != 'F' && t != 'I' && t != 'U') || (s != 1 && s != 2 && s != 4 && s != 8) ||
         (t == 'F' && s != 4 && s != 8) || h.count[i] < 1) {
       throw err(0, "field '" + h.fields[i] + "' has an invalid SIZE/TYPE/COUNT");
+    }
+    if (static_cast<std::size_t>(h.count[i]) > kMaxPointBytes ||
+        (point_bytes += static_cast<std::size_t>(s) * static_cast<std::size_t>(h.count[i])) >
+            kMaxPointBytes) {
+      throw err(0, "SIZE x COUNT exceeds " + std::to_string(kMaxPointBytes) + " bytes per point");
     }
   }
   for (const char* f : {"x", "y", "z"}) {
@@ -104,6 +146,8 @@ PcdHeader parse_header(const std::string& path, std::ifstream& is) {
       throw err(0, std::string("field '") + f + "' must be F with COUNT 1");
   }
   if (h.width < 0 || h.height < 0) throw err(0, "header needs WIDTH and HEIGHT");
+  // Both are <= kMaxPoints: the product cannot overflow.
+  if (h.width * h.height > kMaxPoints) throw err(0, "WIDTH x HEIGHT exceeds " + std::to_string(kMaxPoints));
   if (h.points < 0) h.points = h.width * h.height;
   if (h.points != h.width * h.height) throw err(0, "POINTS differs from WIDTH x HEIGHT");
   return h;
@@ -126,11 +170,22 @@ void check_body(const std::string& path, const std::string& name, std::ifstream&
     if (body < 8 || !is.read(reinterpret_cast<char*>(sizes), 8)) {
       throw DatasetError(name, 0, "binary_compressed body is truncated");
     }
-    if (sizes[1] != need || sizes[0] == 0 || sizes[0] > body - 8) {
+    if (sizes[1] != need || sizes[0] == 0 || sizes[0] > body - 8 ||
+        need > kMaxLzfRatio * static_cast<std::size_t>(sizes[0])) {
       throw DatasetError(name, 0, "binary_compressed sizes are inconsistent with the header");
     }
   }
   if (h.data == "ascii") {
+    // Every value takes at least one byte: a shorter body cannot hold them
+    // (and PCL allocates POINTS x point size before it reads a line).
+    std::size_t values = 0;
+    for (const int c : h.count) values += static_cast<std::size_t>(c);
+    if (static_cast<std::size_t>(h.points) * values > body) {
+      throw DatasetError(name, 0,
+                         "ascii body has " + std::to_string(body) + " bytes, too few for " +
+                             std::to_string(h.points) + " points of " + std::to_string(values) +
+                             " values");
+    }
     is.clear();
     is.seekg(static_cast<std::streamoff>(h.data_offset));
     std::string line;

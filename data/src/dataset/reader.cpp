@@ -8,6 +8,7 @@
 #include "edgetrack/data/dataset.hpp"
 #include "meta.hpp"
 #include "pcd.hpp"
+#include "tables.hpp"
 
 namespace edgetrack::data {
 namespace {
@@ -18,9 +19,9 @@ const std::vector<std::string> kPoseCols = {"stamp", "x", "y", "z", "roll", "pit
 const std::vector<std::string> kGtCols = {"stamp", "s", "y", "theta", "curvature"};
 const std::vector<std::string> kEdgeCols = {"x", "y"};
 
-std::vector<StampedPose> read_poses(const std::string& dir, const std::string& name) {
+std::vector<StampedPose> poses_from(const std::vector<csv::Row>& rows, const std::string& name) {
   std::vector<StampedPose> out;
-  for (const auto& r : csv::read(dir, name, kPoseCols)) {
+  for (const auto& r : rows) {
     double v[7];
     for (std::size_t c = 0; c < 7; ++c) v[c] = csv::number(name, r, c, kPoseCols);
     if (!out.empty() && !(v[0] > out.back().stamp)) {
@@ -47,10 +48,11 @@ void check_stamp(const std::string& name, const csv::Row& r, double stamp, doubl
   }
 }
 
-std::vector<GroundTruthRow> read_groundtruth(const std::string& dir,
+const char* kGtFile = "groundtruth.csv";
+
+std::vector<GroundTruthRow> groundtruth_from(const std::vector<csv::Row>& rows,
                                              const std::vector<StampedPose>& poses) {
-  const std::string name = "groundtruth.csv";
-  const auto rows = csv::read(dir, name, kGtCols);
+  const std::string name = kGtFile;
   check_count(name, rows.size(), poses.size());
   std::vector<GroundTruthRow> out;
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -97,7 +99,20 @@ void check_scans(const Dataset& d) {
   }
 }
 
+std::vector<StampedPose> read_poses(const std::string& dir, const std::string& name) {
+  return poses_from(csv::read(dir, name, kPoseCols), name);
+}
+
 }  // namespace
+
+std::vector<StampedPose> parse_poses(std::istream& is, const std::string& name) {
+  return poses_from(csv::parse(is, name, kPoseCols), name);
+}
+
+std::vector<GroundTruthRow> parse_groundtruth(std::istream& is,
+                                              const std::vector<StampedPose>& poses) {
+  return groundtruth_from(csv::parse(is, kGtFile, kGtCols), poses);
+}
 
 std::string Dataset::scan_path(std::size_t i) const {
   char name[32];
@@ -118,7 +133,7 @@ Dataset read_dataset(const std::string& dir, const ReadOptions& options) {
       check_pcd_file(d.scan_path(i), fs::relative(d.scan_path(i), dir).string());
     }
   }
-  if (fs::exists(fs::path(dir) / "groundtruth.csv")) d.groundtruth = read_groundtruth(dir, d.poses);
+  if (fs::exists(fs::path(dir) / "groundtruth.csv")) d.groundtruth = groundtruth_from(csv::read(dir, kGtFile, kGtCols), d.poses);
   if (fs::exists(fs::path(dir) / "truth_poses.csv")) {
     d.truth_poses = read_poses(dir, "truth_poses.csv");
     check_count("truth_poses.csv", d.truth_poses.size(), d.poses.size());

@@ -15,10 +15,16 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// A cell index as a hash-key part, in unsigned arithmetic: shifting a
+// negative index or overflowing is UB (UBSan, fuzz_scan2edge), a wrap only
+// merges two far cells. Casting a huge or non-finite double is UB too: clamped.
+std::uint64_t cell_index(double v, double inv) {
+  const double c = std::floor(v * inv);
+  return static_cast<std::uint64_t>(std::isfinite(c) ? static_cast<std::int64_t>(std::clamp(c, -1e18, 1e18)) : 0);
+}
+
 std::int64_t cell_key(double x, double y, double inv) {
-  const auto ix = static_cast<std::int64_t>(std::floor(x * inv));
-  const auto iy = static_cast<std::int64_t>(std::floor(y * inv));
-  return (ix << 32) ^ (iy & 0xFFFFFFFF);
+  return static_cast<std::int64_t>((cell_index(x, inv) << 32U) ^ (cell_index(y, inv) & 0xFFFFFFFFU));
 }
 
 // One point per cell (the first): a dense 3D scan costs rays per cell, not
@@ -29,8 +35,8 @@ void thin(std::vector<Eigen::Vector3f>& pts, double cell) {
   const double inv = 1.0 / cell;
   std::size_t kept = 0;
   for (const auto& p : pts) {
-    const auto kz = static_cast<std::int64_t>(std::floor(p.z() * inv));
-    if (seen.insert(cell_key(p.x(), p.y(), inv) * 31 + kz).second) pts[kept++] = p;
+    const std::uint64_t key = static_cast<std::uint64_t>(cell_key(p.x(), p.y(), inv)) * 31U + cell_index(p.z(), inv);
+    if (seen.insert(static_cast<std::int64_t>(key)).second) pts[kept++] = p;
   }
   pts.resize(kept);
 }

@@ -37,6 +37,11 @@ struct LocalMapConfig {
   // than one point per voxel, such as a circle on a 10 cm trunk. Memory ~
   // occupied voxels x this x 12 bytes.
   int raw_points_per_voxel = 8;
+  // m: OctoMap addresses only +-32768 voxels (+-3.3 km at 0.10 m) around the
+  // tree's origin, so the tree is re-anchored on the robot when it gets this
+  // far from it (a rebuild, like forgetting: cheap, rare). Must stay well
+  // below 32768 x resolution - window.
+  double recentre_distance = 1000.0;
 };
 
 enum class MapPoints {

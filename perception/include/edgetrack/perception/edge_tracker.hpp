@@ -111,6 +111,7 @@ class EdgeTracker {
   EdgeEstimate process(const ScanInput& scan);
   void reset();
   const TrackerConfig& config() const { return config_; }
+  const fusion::LocalMap& map() const { return map_; }  // for memory and soak reports
 
  private:
   std::vector<Eigen::Vector2d> select(const std::vector<Eigen::Vector2d>& candidates, const data::Pose2& robot,

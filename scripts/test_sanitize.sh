@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# The sanitizer half of CI (called by scripts/test.sh; docs/hardening.md):
+# builds the libraries, apps, unit tests and fuzz targets with clang-14,
+# AddressSanitizer + UndefinedBehaviorSanitizer (every report fatal) and
+# libFuzzer coverage into build-asan/ (no benchmarks), runs every test except
+# the find_package consumer (a separate, uninstrumented project), then each
+# libFuzzer target for a few seconds over its kept corpus.
+# Exit code 0 = no test failed and no sanitizer or fuzzer found anything.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+"./scripts/setup.sh"
+JOBS=${JOBS:-$(nproc)}
+generator=()
+if command -v ninja >/dev/null 2>&1 && [ ! -f build-asan/Makefile ]; then generator=(-G Ninja); fi
+cmake -S . -B build-asan "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
+  -DEDGETRACK_FUZZ=ON -DEDGETRACK_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build build-asan -j "$JOBS"
+# shellcheck source=scripts/sanitizer_env.sh
+source ./scripts/sanitizer_env.sh
+ctest --test-dir build-asan --output-on-failure -j "$JOBS" -E '^consumer_find_package$'
+./scripts/fuzz.sh --time "${FUZZ_CI_SECONDS:-5}"
