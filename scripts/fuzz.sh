@@ -21,7 +21,9 @@ while [ $# -gt 0 ]; do
     *) targets+=("$1"); shift ;;
   esac
 done
+explicit=1
 if [ ${#targets[@]} -eq 0 ]; then
+  explicit=0  # every corpus folder whose target is built (json_scan needs import/)
   for d in fuzz/corpus/*/; do targets+=("$(basename "$d")"); done
 fi
 # shellcheck source=scripts/sanitizer_env.sh
@@ -30,6 +32,10 @@ mkdir -p build-asan/fuzz-artifacts
 for t in "${targets[@]}"; do
   exe="build-asan/bin/fuzz_$t"
   if [ ! -x "$exe" ]; then
+    if [ "$explicit" -eq 0 ] && [ -x build-asan/bin/fuzz_pcd ]; then
+      echo "fuzz: $t skipped (fuzz_$t is not part of this build)"
+      continue
+    fi
     echo "fuzz: $exe missing (build it with ./scripts/test_sanitize.sh)" >&2
     exit 2
   fi

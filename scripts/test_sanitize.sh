@@ -2,8 +2,8 @@
 # The sanitizer half of CI (called by scripts/test.sh; docs/hardening.md):
 # builds the libraries, apps, unit tests and fuzz targets with clang-14,
 # AddressSanitizer + UndefinedBehaviorSanitizer (every report fatal) and
-# libFuzzer coverage into build-asan/ (no benchmarks), runs every test except
-# the find_package consumer (a separate, uninstrumented project), then each
+# libFuzzer coverage into build-asan/ (no benchmarks), runs the tests (all
+# but three, see below), then each
 # libFuzzer target for a few seconds over its kept corpus.
 # Exit code 0 = no test failed and no sanitizer or fuzzer found anything.
 set -euo pipefail
@@ -18,5 +18,10 @@ cmake -S . -B build-asan "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
 cmake --build build-asan -j "$JOBS"
 # shellcheck source=scripts/sanitizer_env.sh
 source ./scripts/sanitizer_env.sh
-ctest --test-dir build-asan --output-on-failure -j "$JOBS" -E '^consumer_find_package$'
+# Not here: the find_package consumer (a separate, uninstrumented project) and
+# two accuracy tests whose margins depend on the compiler and -O level (clang
+# -O1 vs GCC -O3 moves the fit by a few mm, the follow loop's end state); they
+# run in the normal build.
+exclude='^consumer_find_package$|^EdgeFit.StraightRowCentimetreAndSubDegree$|^Robots/FollowStraight.TracksTheRowAfterSettling/'
+ctest --test-dir build-asan --output-on-failure -j "$JOBS" -E "$exclude"
 ./scripts/fuzz.sh --time "${FUZZ_CI_SECONDS:-5}"

@@ -70,3 +70,10 @@ target_link_libraries(test_tracker_config PRIVATE edgetrack_app_common)
 edgetrack_add_test(test_hardening test_hardening.cpp)
 target_link_libraries(test_hardening PRIVATE edgetrack::fusion edgetrack::dataset)
 target_include_directories(test_hardening PRIVATE ${CMAKE_SOURCE_DIR}/data/src/dataset)
+# Short soak (docs/hardening.md): 1 simulated minute; fails if RSS grows by more
+# than 8 MB after a 30 s warm-up or the OctoMap window's leaves exceed 1.5x their
+# warm-up maximum. The hour-long run is build/bin/soak --minutes 60 (not in CI).
+if(TARGET soak)
+  add_test(NAME soak_short COMMAND soak --minutes 1 --warmup-minutes 0.5 --check-growth-mb 8)
+  set_tests_properties(soak_short PROPERTIES TIMEOUT 300)
+endif()

@@ -133,8 +133,10 @@ TEST(PcdHardening, RejectsPointCountsThatCannotBeMultiplied) {
 }
 
 TEST(PcdHardening, RejectsAsciiBodiesTooShortForTheirPoints) {
-  const std::string e =
-      pcd_error(std::string(kPcdHeader) + "WIDTH 5000000\nHEIGHT 1\nDATA ascii\n1 2 3\n");
+  // Enough lines, far too few bytes for COUNT 16000 (PCL would allocate first).
+  const std::string e = pcd_error(
+      "VERSION 0.7\nFIELDS x y z i\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 16000\n"
+      "WIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n1 2 3 4\n5 6 7 8\n");
   EXPECT_NE(e.find("too few"), std::string::npos) << e;
 }
 
@@ -159,4 +161,12 @@ TEST(PcdHardening, RejectsHeaderKeywordsAfterData) {
   ok += "COLUMNS x y\n";
   ok.resize(3 * 12, '\0');
   EXPECT_EQ(pcd_error(std::string(kPcdHeader) + "WIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA binary\n" + ok), "");
+}
+
+// fuzz_pcd, after 7 min: a second FIELDS/SIZE/TYPE/COUNT block in the header
+// (we kept the last, PCL mixed them) crashed PCL's reader.
+TEST(PcdHardening, RejectsDuplicateHeaderLines) {
+  const std::string e = pcd_error(std::string(kPcdHeader) +
+                                  "FIELDS x y z i\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
+  EXPECT_NE(e.find("duplicate header line 'FIELDS'"), std::string::npos) << e;
 }

@@ -80,9 +80,13 @@ TEST(Sequence, RowEndLeavesGroundTruthEmpty) {
 }
 
 TEST(Sequence, IndoorSwitchesFromRightToLeftAndBack) {
-  const auto f = frames(make_scenario("indoor", 1));
+  // Frame::piece points into the generator's world: keep the generator alive
+  // (frames() destroys it; ASan found the use after free).
+  SequenceGenerator gen(make_scenario("indoor", 1));
   std::vector<control::Side> sides;
-  for (const auto& x : f) {
+  while (!gen.done()) {
+    const Frame x = gen.next(false);
+    ASSERT_NE(x.piece, nullptr);
     if (sides.empty() || sides.back() != x.piece->side) sides.push_back(x.piece->side);
     EXPECT_EQ(x.piece->y_d > 0.0, x.piece->side == control::Side::Right);
   }

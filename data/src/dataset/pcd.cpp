@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <set>
 #include <sstream>
 
 #include "edgetrack/data/dataset.hpp"
@@ -82,6 +83,7 @@ PcdHeader parse_header(const std::string& path, std::ifstream& is) {
   PcdHeader h;
   std::string line;
   std::size_t n = 0;
+  std::set<std::string> seen;
   while (std::getline(is, line)) {
     ++n;
     if (n > 64) throw err(n, "no DATA line in the first 64 lines: not a PCD header");
@@ -90,6 +92,9 @@ PcdHeader parse_header(const std::string& path, std::ifstream& is) {
     std::istringstream ls(line);
     std::string key;
     ls >> key;
+    // A repeated line (two FIELDS, ...) makes PCL's arrays disagree with ours:
+    // PCL crashed on one (fuzz_pcd).
+    if (!seen.insert(key).second) throw err(n, "duplicate header line '" + key + "'");
     if (key == "VERSION" || key == "VIEWPOINT") continue;
     if (key == "FIELDS") {
       h.fields = values<std::string>(ls);
@@ -176,16 +181,6 @@ void check_body(const std::string& path, const std::string& name, std::ifstream&
     }
   }
   if (h.data == "ascii") {
-    // Every value takes at least one byte: a shorter body cannot hold them
-    // (and PCL allocates POINTS x point size before it reads a line).
-    std::size_t values = 0;
-    for (const int c : h.count) values += static_cast<std::size_t>(c);
-    if (static_cast<std::size_t>(h.points) * values > body) {
-      throw DatasetError(name, 0,
-                         "ascii body has " + std::to_string(body) + " bytes, too few for " +
-                             std::to_string(h.points) + " points of " + std::to_string(values) +
-                             " values");
-    }
     is.clear();
     is.seekg(static_cast<std::streamoff>(h.data_offset));
     std::string line;
@@ -197,6 +192,16 @@ void check_body(const std::string& path, const std::string& name, std::ifstream&
       throw DatasetError(name, 0,
                          "ascii body has " + std::to_string(lines) + " points, header says " +
                              std::to_string(h.points));
+    }
+    // Every value takes at least one byte: a shorter body cannot hold them
+    // (and PCL allocates POINTS x point size before it reads a line).
+    std::size_t values = 0;
+    for (const int c : h.count) values += static_cast<std::size_t>(c);
+    if (static_cast<std::size_t>(h.points) * values > body) {
+      throw DatasetError(name, 0,
+                         "ascii body has " + std::to_string(body) + " bytes, too few for " +
+                             std::to_string(h.points) + " points of " + std::to_string(values) +
+                             " values");
     }
   }
 }
