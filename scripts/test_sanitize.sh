@@ -3,7 +3,7 @@
 # builds the libraries, apps, unit tests and fuzz targets with clang-14,
 # AddressSanitizer + UndefinedBehaviorSanitizer (every report fatal) and
 # libFuzzer coverage into build-asan/ (no benchmarks), runs the tests (all
-# but three, see below), then each
+# but four, see below), then each
 # libFuzzer target for a few seconds over its kept corpus.
 # Exit code 0 = no test failed and no sanitizer or fuzzer found anything.
 set -euo pipefail
@@ -21,7 +21,9 @@ source ./scripts/sanitizer_env.sh
 # Not here: the find_package consumer (a separate, uninstrumented project) and
 # two accuracy tests whose margins depend on the compiler and -O level (clang
 # -O1 vs GCC -O3 moves the fit by a few mm, the follow loop's end state); they
-# run in the normal build.
-exclude='^consumer_find_package$|^EdgeFit.StraightRowCentimetreAndSubDegree$|^Robots/FollowStraight.TracksTheRowAfterSettling/'
+# run in the normal build. Also there only: CarLike.MatchesTheClosedLoopEquation-
+# WithIdealActuators, pure arithmetic that takes ~10 min under ASan+UBSan -O1
+# (a few seconds in the normal build), more than all the other tests together.
+exclude='^consumer_find_package$|^EdgeFit.StraightRowCentimetreAndSubDegree$|^Robots/FollowStraight.TracksTheRowAfterSettling/|^CarLike.MatchesTheClosedLoopEquationWithIdealActuators$'
 ctest --test-dir build-asan --output-on-failure -j "$JOBS" -E "$exclude"
 ./scripts/fuzz.sh --time "${FUZZ_CI_SECONDS:-5}"
