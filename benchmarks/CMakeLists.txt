@@ -17,3 +17,9 @@ target_link_libraries(bench_perception PRIVATE edgetrack::perception edgetrack::
 edgetrack_set_warnings(bench_perception)
 target_link_libraries(bench_perception PRIVATE pcl_common)
 target_include_directories(bench_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+# Soak run (docs/hardening.md): build/bin/soak --minutes 60. Not a benchmark of
+# speed; a long run that reports memory and tracking along a row that never repeats.
+add_executable(soak soak.cpp)
+target_link_libraries(soak PRIVATE edgetrack::perception edgetrack::world CLI11::CLI11 pcl_common)
+target_include_directories(soak SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+edgetrack_set_warnings(soak)

@@ -10,6 +10,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # ROS 1 bag storage for `edgetrack import` (import/, docs/real_data.md)
   librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev libtf2-msgs-dev pluginlib-dev librcpputils-dev
+  # sanitizer + libFuzzer build (scripts/test_sanitize.sh)
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()
