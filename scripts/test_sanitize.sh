@@ -24,6 +24,9 @@ source ./scripts/sanitizer_env.sh
 # run in the normal build. Also there only: CarLike.MatchesTheClosedLoopEquation-
 # WithIdealActuators, pure arithmetic that takes ~10 min under ASan+UBSan -O1
 # (a few seconds in the normal build), more than all the other tests together.
-exclude='^consumer_find_package$|^EdgeFit.StraightRowCentimetreAndSubDegree$|^Robots/FollowStraight.TracksTheRowAfterSettling/|^CarLike.MatchesTheClosedLoopEquationWithIdealActuators$'
+# And regress_recorded: its goldens are the normal (GCC -O3) build's output,
+# which clang -O1 does not reproduce to the millimetre; `edgetrack regress`
+# itself still runs here on the CLI tests' data.
+exclude='^regress_recorded$|^consumer_find_package$|^EdgeFit.StraightRowCentimetreAndSubDegree$|^Robots/FollowStraight.TracksTheRowAfterSettling/|^CarLike.MatchesTheClosedLoopEquationWithIdealActuators$'
 ctest --test-dir build-asan --output-on-failure -j "$JOBS" -E "$exclude"
 ./scripts/fuzz.sh --time "${FUZZ_CI_SECONDS:-5}"
