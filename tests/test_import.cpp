@@ -239,6 +239,10 @@ TEST(JsonScan, MalformedInputNamesFileAndField) {
               HasSubstr("a.json: not valid JSON"));
   EXPECT_THAT(error_of([] { im::parse_json_scan("[1, 2]", "a.json"); }),
               HasSubstr("expected an object"));
+  // A number beyond double range is a clear error, not an escaping
+  // nlohmann::out_of_range (found by fuzz_json_scan).
+  EXPECT_THAT(error_of([] { im::parse_json_scan(R"({"ranges": [1e980], "bearings": [0]})", "a.json"); }),
+              HasSubstr("a.json: unreadable JSON"));
 }
 
 // --- bags with known content -----------------------------------------------

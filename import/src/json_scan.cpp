@@ -47,6 +47,10 @@ JsonScan parse_json_scan(std::string_view text, const std::string& name,
     doc = json::parse(text.begin(), text.end());
   } catch (const json::parse_error& e) {
     throw ImportError(name + ": not valid JSON (byte " + std::to_string(e.byte) + ")");
+  } catch (const json::exception& e) {
+    // e.g. out_of_range 406: a number such as 1e980 that overflows a double
+    // (found by fuzz_json_scan; kept in fuzz/corpus/json_scan/)
+    throw ImportError(name + ": unreadable JSON: " + e.what());
   }
   if (!doc.is_object())
     throw ImportError(name + ": expected an object {\"ranges\": [...], \"bearings\": [...]}");
