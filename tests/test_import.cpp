@@ -243,6 +243,10 @@ TEST(JsonScan, MalformedInputNamesFileAndField) {
   // nlohmann::out_of_range (found by fuzz_json_scan).
   EXPECT_THAT(error_of([] { im::parse_json_scan(R"({"ranges": [1e980], "bearings": [0]})", "a.json"); }),
               HasSubstr("a.json: unreadable JSON"));
+  // A range beyond float is dropped as out of range, never an inf point.
+  const auto far = im::parse_json_scan(R"({"ranges": [1e300, 2.0], "bearings": [0, 0]})", "a.json");
+  ASSERT_EQ(far.points.size(), 1u);
+  EXPECT_TRUE(far.points[0].allFinite());
 }
 
 // --- bags with known content -----------------------------------------------

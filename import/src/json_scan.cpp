@@ -81,8 +81,14 @@ JsonScan parse_json_scan(std::string_view text, const std::string& name,
       ++out.stats.out_of_range;
       continue;
     }
-    out.points.emplace_back(static_cast<float>(r * std::cos(b)),
-                            static_cast<float>(r * std::sin(b)), 0.0f);
+    // A range beyond float (points are float) would become inf: out of range
+    // (found by fuzz_json_scan: a range of 1e300 with no range_max).
+    const Eigen::Vector3f p(static_cast<float>(r * std::cos(b)), static_cast<float>(r * std::sin(b)), 0.0f);
+    if (!p.allFinite()) {
+      ++out.stats.out_of_range;
+      continue;
+    }
+    out.points.push_back(p);
   }
   out.stats.kept = out.points.size();
   return out;
