@@ -62,7 +62,8 @@ selection:
   seed_length: 5.0       # m along the robot where each scan seeds the row
   chain_step: 9.0        # m, longest step along the row
   chain_tolerance: 0.35  # m off the predicted line...
-  chain_tolerance_per_m: 0.04  # ...plus this per metre of step
+  chain_tolerance_per_m: 0.04  # ...plus this per metre of step...
+  chain_min_radius: 20.0 # m: ...plus step^2/(2R), the bend of the tightest row expected (0: none)
 fit:
   noise_sigma: 0.03      # m, scatter of edge points across the edge: sets the stiffness
   smoothing: -1.0        # < 0: from noise_sigma (docs/edge_fit.md)
@@ -82,3 +83,4 @@ validity:
   max_rms: 0.25          # m
   outlier_min: 0.12      # m
   consensus_threshold: 0.10  # m; 0 disables the quadratic consensus gate
+  consensus_length: 10.0 # m: a vote weighs 1/(1+(x/L)^2), x along the robot: near trunks outvote far weeds (0: equal)

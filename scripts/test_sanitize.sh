@@ -27,6 +27,7 @@ source ./scripts/sanitizer_env.sh
 # And regress_recorded: its goldens are the normal (GCC -O3) build's output,
 # which clang -O1 does not reproduce to the millimetre; `edgetrack regress`
 # itself still runs here on the CLI tests' data.
-exclude='^regress_recorded$|^consumer_find_package$|^EdgeFit.StraightRowCentimetreAndSubDegree$|^Robots/FollowStraight.TracksTheRowAfterSettling/|^CarLike.MatchesTheClosedLoopEquationWithIdealActuators$'
+# And EdgeTrackerSuite.*: two full 40 m suite runs (accuracy, not memory; a minute under ASan).
+exclude='^regress_recorded$|^consumer_find_package$|^EdgeFit.StraightRowCentimetreAndSubDegree$|^Robots/FollowStraight.TracksTheRowAfterSettling/|^CarLike.MatchesTheClosedLoopEquationWithIdealActuators$|^EdgeTrackerSuite\.'
 ctest --test-dir build-asan --output-on-failure -j "$JOBS" -E "$exclude"
 ./scripts/fuzz.sh --time "${FUZZ_CI_SECONDS:-5}"

@@ -2,6 +2,7 @@
 // regression fails CI) and a defined outcome for each kind of bad input.
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -26,8 +27,8 @@ struct Recorded {
   std::vector<Side> sides;
 };
 
-Recorded record(const std::string& world, double length, unsigned seed = 11) {
-  Recorded r{ed::make_scenario(world, seed, std::nullopt, length), {}, {}};
+Recorded record(const ed::Scenario& scenario) {
+  Recorded r{scenario, {}, {}};
   ed::SequenceGenerator gen(r.scenario);
   while (!gen.done()) {
     r.frames.push_back(gen.next());
@@ -35,6 +36,17 @@ Recorded record(const std::string& world, double length, unsigned seed = 11) {
     r.frames.back().piece = nullptr;
   }
   return r;
+}
+
+Recorded record(const std::string& world, double length, unsigned seed = 11) {
+  return record(ed::make_scenario(world, seed, std::nullopt, length));
+}
+
+Recorded suite_entry(const std::string& name) {
+  for (const auto& e : ed::benchmark_suite()) {
+    if (e.name == name) return record(e.scenario);
+  }
+  throw std::runtime_error("no suite entry " + name);
 }
 
 const Recorded& straight_row() {
@@ -86,6 +98,40 @@ TEST(EdgeTracker, FollowsAStraightRowWithinLooseBounds) {
   EXPECT_GE(e.valid_fraction, 0.95);
   EXPECT_LE(e.rms_y, 0.04);
   EXPECT_LE(e.rms_theta, ec::deg2rad(1.0));
+}
+
+// The suite's gaps-2d (several missing trees in a row): the README's bound
+// is valid >= 98 %, y RMS <= 4 cm; twice that here.
+TEST(EdgeTrackerSuite, GapsOfMissingTreesWithinLooseBounds) {
+  const Errors e = run(suite_entry("gaps-2d"), ep::Method::EdgeTrack);
+  EXPECT_GE(e.valid_fraction, 0.96);
+  EXPECT_LE(e.rms_y, 0.08);
+}
+
+// The suite's arc-2d (R 25 m): y RMS <= 3 cm, theta RMS <= 1 deg; twice that.
+TEST(EdgeTrackerSuite, CurvedRowWithinLooseBounds) {
+  const Errors e = run(suite_entry("arc-2d"), ep::Method::EdgeTrack);
+  EXPECT_GE(e.valid_fraction, 0.96);
+  EXPECT_LE(e.rms_y, 0.06);
+  EXPECT_LE(e.rms_theta, ec::deg2rad(2.0));
+}
+
+// rows-arc seed 2 starts beside a missing tree on the clothoid: the next
+// trunk is 4.8 m on, 0.9 m off the line through the first two. Chaining
+// with a straight-line tolerance never found the row, so the robot never
+// started (README, closed loop).
+TEST(EdgeTracker, FindsACurvedRowAcrossAMissingTreeFromTheFirstScan) {
+  const ed::Scenario sc = ed::make_scenario("rows-arc", 2, std::nullopt, 40.0);
+  ed::SequenceGenerator gen(sc);
+  ep::EdgeTracker tracker(ep::TrackerConfig{}, sc.sensor_pose, false);
+  for (int i = 0; i < 5 && !gen.done(); ++i) {
+    const ed::Frame f = gen.next();
+    const auto e = tracker.process(input(f, &f.points, f.piece->side, f.piece->y_d));
+    ASSERT_TRUE(e.valid) << "scan " << i << ": " << e.status;
+    ASSERT_TRUE(f.frenet.has_value());
+    // One scan of each trunk: its centre is a few cm off, so is the edge.
+    EXPECT_NEAR(e.state.y, f.frenet->y, 0.15) << "scan " << i;
+  }
 }
 
 TEST(EdgeTracker, BaselinesRunThroughTheSameCodePath) {

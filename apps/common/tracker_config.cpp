@@ -108,6 +108,7 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
   if (const YAML::Node s = root["selection"]) {
     r.check_keys(s, "selection", {"lateral_margin", "ahead", "behind", "gate", "gate_growth", "row_gap",
                                   "merge_distance", "segment_max_angle", "seed_length", "chain_step", "chain_tolerance", "chain_tolerance_per_m",
+                                  "chain_min_radius",
                                   "turn_connect", "max_turns"});
     r.number(s, "selection", "seed_length", c.selection.seed_length);
     r.number(s, "selection", "merge_distance", c.selection.merge_distance);
@@ -115,6 +116,7 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
     r.number(s, "selection", "chain_step", c.selection.chain_step);
     r.number(s, "selection", "chain_tolerance", c.selection.chain_tolerance);
     r.number(s, "selection", "chain_tolerance_per_m", c.selection.chain_tolerance_per_m);
+    r.number(s, "selection", "chain_min_radius", c.selection.chain_min_radius);
     r.number(s, "selection", "lateral_margin", c.selection.lateral_margin);
     r.number(s, "selection", "ahead", c.selection.ahead);
     r.number(s, "selection", "behind", c.selection.behind);
@@ -125,6 +127,7 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
     r.integer(s, "selection", "max_turns", c.selection.max_turns);
     require(r, s, "selection.turn_connect", c.selection.turn_connect >= 0.0, "must be >= 0");
     require(r, s, "selection.max_turns", c.selection.max_turns >= 0, "must be >= 0 (0: never)");
+    require(r, s, "selection.chain_min_radius", c.selection.chain_min_radius >= 0.0, "must be >= 0 (0: no bend allowance)");
   }
   if (const YAML::Node f = root["fit"]) {
     r.check_keys(f, "fit", {"noise_sigma", "smoothing", "knot_spacing", "sample_step", "max_gap", "extrapolate",
@@ -145,8 +148,10 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
   }
   if (const YAML::Node v = root["validity"]) {
     r.check_keys(v, "validity", {"min_points", "front_margin", "back_margin", "max_rms", "outlier_min",
-                                 "consensus_threshold"});
+                                 "consensus_threshold", "consensus_length"});
     r.number(v, "validity", "consensus_threshold", c.validity.consensus_threshold);
+    r.number(v, "validity", "consensus_length", c.validity.consensus_length);
+    require(r, v, "validity.consensus_length", c.validity.consensus_length >= 0.0, "must be >= 0 (0: equal votes)");
     r.number(v, "validity", "outlier_min", c.validity.outlier_min);
     r.integer(v, "validity", "min_points", c.validity.min_points);
     r.number(v, "validity", "front_margin", c.validity.front_margin);

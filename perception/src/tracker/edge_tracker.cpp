@@ -95,13 +95,20 @@ Eigen::Vector2d to_robot(const Eigen::Vector2d& p, const data::Pose2& robot) {
 // (|2c| <= max_curvature), found by trying every triple (few points: cheap
 // and deterministic). Weeds and branch tips beside the row, which a
 // least-squares curve would bend towards, fall outside. A quadratic, so that
-// a curved row keeps all its trunks.
+// a curved row keeps all its trunks. Votes weigh 1/(1 + (x/length)^2)
+// (length > 0): of two sets of the same size, the one with the trunks beside
+// the robot wins (the set of far weeds used to win such ties on cost).
 std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector2d>& pts, const data::Pose2& robot,
-                                                 double threshold, double max_curvature) {
+                                                 double threshold, double max_curvature, double length) {
   const std::size_t n = pts.size();
   if (n < 4 || n > 40) return pts;
   std::vector<Eigen::Vector2d> r(n);
-  for (std::size_t i = 0; i < n; ++i) r[i] = to_robot(pts[i], robot);
+  std::vector<double> vote(n, 1.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    r[i] = to_robot(pts[i], robot);
+    if (length > 0.0) vote[i] = 1.0 / (1.0 + (r[i].x() / length) * (r[i].x() / length));
+  }
+  double best_votes = 0.0;
   std::size_t best_count = 0;
   double best_cost = 1e18;
   Eigen::Vector3d best_q = Eigen::Vector3d::Zero();
@@ -115,15 +122,18 @@ std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector
         const Eigen::Vector3d q = a.colPivHouseholderQr().solve(Eigen::Vector3d(r[i].y(), r[j].y(), r[k].y()));
         if (!q.allFinite() || std::abs(2.0 * q(2)) > max_curvature) continue;
         std::size_t count = 0;
-        double cost = 0.0;
-        for (const auto& p : r) {
+        double votes = 0.0, cost = 0.0;
+        for (std::size_t m = 0; m < n; ++m) {
+          const Eigen::Vector2d& p = r[m];
           const double e = std::abs(p.y() - (q(0) + q(1) * p.x() + q(2) * p.x() * p.x()));
           if (e <= threshold) {
             ++count;
+            votes += vote[m];
             cost += e;
           }
         }
-        if (count > best_count || (count == best_count && cost < best_cost)) {
+        if (votes > best_votes + 1e-9 || (votes > best_votes - 1e-9 && cost < best_cost)) {
+          best_votes = votes;
           best_count = count;
           best_cost = cost;
           best_q = q;
@@ -309,7 +319,11 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureMode
         const double along = d.dot(dir);
         if (along <= 0.2 || along > c.chain_step || taken(&k)) continue;
         const double off = std::abs(dir.x() * d.y() - dir.y() * d.x());
-        if (off > c.chain_tolerance + c.chain_tolerance_per_m * along) continue;
+        // A row of radius R leaves the straight prediction by along²/(2R):
+        // on an R 25 m row a missing tree (a 5 m step) is 0.5 m off it.
+        const double bend = c.chain_min_radius > 0.0 ? along * along / (2.0 * c.chain_min_radius) : 0.0;
+        // Never as far as the next row, wherever the step lands.
+        if (off > std::min(c.row_gap, c.chain_tolerance + c.chain_tolerance_per_m * along + bend)) continue;
         const double cost = along + 4.0 * off;
         if (cost < best_cost) {
           best_cost = cost;
@@ -515,7 +529,12 @@ EdgeEstimate EdgeTracker::process(const ScanInput& in) {
     return out;
   }
   if (config_.validity.consensus_threshold > 0.0) {
-    auto consensus = quadratic_consensus(out.edge_points, robot, config_.validity.consensus_threshold, 0.1);
+    // No tighter than the tightest row the chaining expects: a looser
+    // quadratic bends to a weed beside the row and drops the trunk next to it.
+    const double r_min = config_.selection.chain_min_radius;
+    const double max_curvature = r_min > 0.0 ? 1.0 / r_min : 0.1;
+    auto consensus = quadratic_consensus(out.edge_points, robot, config_.validity.consensus_threshold, max_curvature,
+                                         config_.validity.consensus_length);
     if (static_cast<int>(consensus.size()) >= config_.validity.min_points) out.edge_points = std::move(consensus);
   }
   EdgeFit f = fit(out.edge_points, robot);

@@ -41,7 +41,8 @@ struct SelectionConfig {
   double seed_length = 5.0;     // m ahead and behind where each scan seeds the row
   double chain_step = 9.0;      // m: longest step when chaining along the row (gaps)
   double chain_tolerance = 0.35;       // m off the predicted line accepted per step...
-  double chain_tolerance_per_m = 0.04; // ...plus this per metre of step (curvature)
+  double chain_tolerance_per_m = 0.04; // ...plus this per metre of step (heading error)...
+  double chain_min_radius = 20.0;      // m: ...plus step²/(2R), the bend of the tightest row expected (0: none)
 };
 
 struct ValidityConfig {
@@ -54,6 +55,10 @@ struct ValidityConfig {
   // (a consensus over all triples, |c| <= 0.1 1/m) are dropped before the
   // fit; 0 disables. Cost ~ n^4 for n edge points (n <= 40).
   double consensus_threshold = 0.10;
+  // m: each point's vote in that consensus weighs 1/(1 + (x/L)^2), x its
+  // distance along the robot: the trunks beside the robot, which set y,
+  // outvote weeds and branch tips far ahead (0: every vote counts 1).
+  double consensus_length = 10.0;
 };
 
 // The edge fit as the tracker uses it: a row seen over a short stretch may
