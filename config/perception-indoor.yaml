@@ -11,3 +11,4 @@ cluster:
   post_min_support: 8    # raw points that keep a cluster of < min_points columns (posts, legs)
 validity:
   consensus_threshold: 0.0  # no quadratic consensus gate
+  max_curvature: 0.0        # walls turn corners

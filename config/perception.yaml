@@ -83,4 +83,5 @@ validity:
   max_rms: 0.25          # m
   outlier_min: 0.12      # m
   consensus_threshold: 0.10  # m; 0 disables the quadratic consensus gate
+  max_curvature: 0.1     # 1/m: harder at the robot is no row: invalid (0: no limit)
   consensus_length: 10.0 # m: a vote weighs 1/(1+(x/L)^2), x along the robot: near trunks outvote far weeds (0: equal)

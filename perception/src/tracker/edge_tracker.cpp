@@ -286,50 +286,65 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureMode
   std::sort(chain.begin(), chain.end(), [](const Cand* a, const Cand* b) { return a->r.x() < b->r.x(); });
   auto taken = [&](const Cand* k) { return std::find(chain.begin(), chain.end(), k) != chain.end(); };
   bool turned = false;
+  // The next candidate along the row from the chain's end, the `skip` last
+  // points left out (then it must lie beyond them).
+  auto step = [&](bool forward, std::size_t skip) -> const Cand* {
+    const std::size_t n = chain.size() - skip;
+    auto at = [&](std::size_t i) { return forward ? chain[chain.size() - 1 - skip - i] : chain[skip + i]; };
+    const Cand* end_pt = at(0);
+    // Direction: principal axis of the last few points at this end (two
+    // points alone turn a trunk centre's noise into a wrong heading).
+    Eigen::Vector2d dir(forward ? 1.0 : -1.0, 0.0);
+    const std::size_t last = std::min<std::size_t>(n, 4);
+    if (last >= 2) {
+      Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+      for (std::size_t i = 0; i < last; ++i) mean += at(i)->r;
+      mean /= static_cast<double>(last);
+      Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+      for (std::size_t i = 0; i < last; ++i) {
+        const Eigen::Vector2d d = at(i)->r - mean;
+        cov += d * d.transpose();
+      }
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+      Eigen::Vector2d axis = eig.eigenvectors().col(1);
+      // Oriented along travel; past a corner, along the chain's own last
+      // steps (the structure may run across the robot's heading there).
+      const Eigen::Vector2d span = at(0)->r - at(last - 1)->r;
+      if (axis.dot(turned && forward ? span : dir) < 0.0) axis = -axis;
+      // Trust it only when the points span some length along the row.
+      if (eig.eigenvalues()(1) > 0.5) dir = axis;
+    }
+    double beyond = 0.2;  // past the skipped points
+    for (std::size_t i = 0; i < skip; ++i) {
+      const Cand* k = forward ? chain[chain.size() - 1 - i] : chain[i];
+      beyond = std::max(beyond, (k->r - end_pt->r).dot(dir) + 0.2);
+    }
+    const Cand* best = nullptr;
+    double best_cost = 1e9;
+    for (const auto& k : all) {
+      const Eigen::Vector2d d = k.r - end_pt->r;
+      const double along = d.dot(dir);
+      if (along <= beyond || along > c.chain_step || taken(&k)) continue;
+      const double off = std::abs(dir.x() * d.y() - dir.y() * d.x());
+      // A row of radius R leaves the straight prediction by along²/(2R):
+      // on an R 25 m row a missing tree (a 5 m step) is 0.5 m off it.
+      const double bend = c.chain_min_radius > 0.0 ? along * along / (2.0 * c.chain_min_radius) : 0.0;
+      // Never as far as the next row, wherever the step lands.
+      if (off > std::min(c.row_gap, c.chain_tolerance + c.chain_tolerance_per_m * along + bend)) continue;
+      const double cost = along + 4.0 * off;
+      if (cost < best_cost) {
+        best_cost = cost;
+        best = &k;
+      }
+    }
+    return best;
+  };
   auto grow = [&](bool forward) {
     for (;;) {
-      const Cand* end_pt = forward ? chain.back() : chain.front();
-      // Direction: principal axis of the last few points at this end (two
-      // points alone turn a trunk centre's noise into a wrong heading).
-      Eigen::Vector2d dir(forward ? 1.0 : -1.0, 0.0);
-      const std::size_t last = std::min<std::size_t>(chain.size(), 4);
-      if (last >= 2) {
-        Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-        for (std::size_t i = 0; i < last; ++i) mean += chain[forward ? chain.size() - 1 - i : i]->r;
-        mean /= static_cast<double>(last);
-        Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-        for (std::size_t i = 0; i < last; ++i) {
-          const Eigen::Vector2d d = chain[forward ? chain.size() - 1 - i : i]->r - mean;
-          cov += d * d.transpose();
-        }
-        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
-        Eigen::Vector2d axis = eig.eigenvectors().col(1);
-        // Oriented along travel; past a corner, along the chain's own last
-        // steps (the structure may run across the robot's heading there).
-        const Eigen::Vector2d span = forward ? Eigen::Vector2d(chain.back()->r - chain[chain.size() - last]->r)
-                                             : Eigen::Vector2d(chain.front()->r - chain[last - 1]->r);
-        if (axis.dot(turned && forward ? span : dir) < 0.0) axis = -axis;
-        // Trust it only when the points span some length along the row.
-        if (eig.eigenvalues()(1) > 0.5) dir = axis;
-      }
-      const Cand* best = nullptr;
-      double best_cost = 1e9;
-      for (const auto& k : all) {
-        const Eigen::Vector2d d = k.r - end_pt->r;
-        const double along = d.dot(dir);
-        if (along <= 0.2 || along > c.chain_step || taken(&k)) continue;
-        const double off = std::abs(dir.x() * d.y() - dir.y() * d.x());
-        // A row of radius R leaves the straight prediction by along²/(2R):
-        // on an R 25 m row a missing tree (a 5 m step) is 0.5 m off it.
-        const double bend = c.chain_min_radius > 0.0 ? along * along / (2.0 * c.chain_min_radius) : 0.0;
-        // Never as far as the next row, wherever the step lands.
-        if (off > std::min(c.row_gap, c.chain_tolerance + c.chain_tolerance_per_m * along + bend)) continue;
-        const double cost = along + 4.0 * off;
-        if (cost < best_cost) {
-          best_cost = cost;
-          best = &k;
-        }
-      }
+      const Cand* best = step(forward, 0);
+      // A dead end may be a weed beside the row: the row may go on from the
+      // point before it (the consensus below drops the weed).
+      if (!best && !turned && chain.size() >= 3) best = step(forward, 1);
       if (!best) return;
       if (forward) {
         chain.push_back(best);
@@ -588,7 +603,9 @@ EdgeEstimate EdgeTracker::process(const ScanInput& in) {
     has_s_ = true;
   }
   last_xy_ = {robot.x, robot.y};
-  if (s > s_last + config_.validity.front_margin) {
+  if (config_.validity.max_curvature > 0.0 && std::abs(proj.state.curvature) > config_.validity.max_curvature) {
+    out.status = note + "implausible curvature at the robot";
+  } else if (s > s_last + config_.validity.front_margin) {
     out.status = note + "past the end of the structure";
   } else if (s < s_first - config_.validity.back_margin) {
     out.status = note + "structure not reached yet";

@@ -59,6 +59,11 @@ struct ValidityConfig {
   // distance along the robot: the trunks beside the robot, which set y,
   // outvote weeds and branch tips far ahead (0: every vote counts 1).
   double consensus_length = 10.0;
+  // 1/m: an edge curving harder than this at the robot is not a tree row
+  // (twice the tightest row of the suite, R 20 m): with three or four edge
+  // points left, one weed bends the spline that far (0: no limit; the indoor
+  // profile, whose walls turn corners, has none).
+  double max_curvature = 0.1;
 };
 
 // The edge fit as the tracker uses it: a row seen over a short stretch may
