@@ -408,3 +408,28 @@ TEST(EdgeTrackerStructures, SideSwitchReacquiresTheStructureOnTheNewSide) {
   }
   EXPECT_EQ(late, 0);
 }
+
+// Posts on a 6 m radius (c = 0.17 1/m), much tighter than any tree row: the
+// default profile says invalid, with its reason, rather than follow it; with
+// no limit (the indoor profile) the same posts give a valid edge.
+TEST(EdgeTrackerStructures, CurvatureNoRowHasIsInvalidUnlessTheLimitIsOff) {
+  Scene scene;
+  const double r = 6.0;
+  for (double s = -3.0; s <= 9.0; s += 1.5) {
+    scene.trunks.push_back({{r * std::sin(s / r), 1.5 + 0.2 + r - r * std::cos(s / r)}, 0.2});
+  }
+  ep::TrackerConfig no_limit;
+  no_limit.validity.max_curvature = 0.0;
+  ep::EdgeTracker limited({}, ed::Pose3{}, false), unlimited(no_limit, ed::Pose3{}, false);
+  ep::EdgeEstimate a, b;
+  for (int i = 0; i < 10; ++i) {
+    const Step at_start{{0.0, 0.0, 0.0}, ec::Side::Left, -1.5};
+    a = feed(limited, scene, at_start, 0.04 * i);
+    b = feed(unlimited, scene, at_start, 0.04 * i);
+  }
+  EXPECT_FALSE(a.valid);
+  EXPECT_NE(a.status.find("implausible curvature"), std::string::npos) << a.status;
+  ASSERT_TRUE(b.valid) << b.status;
+  EXPECT_NEAR(b.state.y, -1.7, 0.05);  // the trunk centres
+  EXPECT_GT(b.state.curvature, 0.1);
+}

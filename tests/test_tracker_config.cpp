@@ -39,14 +39,18 @@ TEST(TrackerConfig, ShippedFileEqualsTheDefaults) {
   EXPECT_DOUBLE_EQ(c.model.split_min_explained, d.model.split_min_explained);
   EXPECT_DOUBLE_EQ(c.selection.turn_connect, d.selection.turn_connect);
   EXPECT_EQ(c.selection.max_turns, d.selection.max_turns);
+  EXPECT_DOUBLE_EQ(c.selection.chain_min_radius, d.selection.chain_min_radius);
+  EXPECT_DOUBLE_EQ(c.validity.consensus_length, d.validity.consensus_length);
+  EXPECT_DOUBLE_EQ(c.validity.max_curvature, d.validity.max_curvature);
 }
 
-// The indoor profile is the shipped file with the two documented changes.
-TEST(TrackerConfig, IndoorProfileKeepsPostsAndDropsTheConsensusGate) {
+// The indoor profile is the shipped file with its documented changes.
+TEST(TrackerConfig, IndoorProfileKeepsPostsAndDropsTheRowOnlyGates) {
   const auto c = ea::load_tracker_config(std::string(EDGETRACK_SOURCE_DIR) + "/config/perception-indoor.yaml");
   const edgetrack::perception::TrackerConfig d;
   EXPECT_EQ(c.cluster.post_min_support, 8);
   EXPECT_DOUBLE_EQ(c.validity.consensus_threshold, 0.0);
+  EXPECT_DOUBLE_EQ(c.validity.max_curvature, 0.0);
   EXPECT_EQ(c.model.split_max_segments, d.model.split_max_segments);
   EXPECT_DOUBLE_EQ(c.selection.turn_connect, d.selection.turn_connect);
   EXPECT_DOUBLE_EQ(c.cluster.tolerance, d.cluster.tolerance);
@@ -69,5 +73,8 @@ TEST(TrackerConfig, ErrorsNameTheField) {
   EXPECT_THAT(error_of("method: magic\n"), HasSubstr("unknown method 'magic'"));
   EXPECT_THAT(error_of("cluster: {min_points: 2.5}\n"), HasSubstr("expected an integer"));
   EXPECT_THAT(error_of("ground: {band_min: 1.0, band_max: 0.5}\n"), HasSubstr("ground.band_max"));
+  EXPECT_THAT(error_of("selection: {chain_min_radius: -5}\n"), HasSubstr("selection.chain_min_radius"));
+  EXPECT_THAT(error_of("validity: {consensus_length: -1}\n"), HasSubstr("validity.consensus_length"));
+  EXPECT_THAT(error_of("validity: {max_curvature: -0.1}\n"), HasSubstr("validity.max_curvature"));
   EXPECT_EQ(error_of(""), "");
 }
