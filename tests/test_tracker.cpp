@@ -116,6 +116,17 @@ TEST(EdgeTrackerSuite, CurvedRowWithinLooseBounds) {
   EXPECT_LE(e.rms_theta, ec::deg2rad(2.0));
 }
 
+// The suite's scurve-2d (R 20 m left then right): y RMS <= 3 cm, theta RMS
+// <= 1 deg is the README's target, not met yet (5.4 cm, 1.9 deg); this
+// bound (twice the target) keeps what the consensus prior bought (12 cm
+// without it).
+TEST(EdgeTrackerSuite, SCurveWithinLooseBounds) {
+  const Errors e = run(suite_entry("scurve-2d"), ep::Method::EdgeTrack);
+  EXPECT_GE(e.valid_fraction, 0.96);
+  EXPECT_LE(e.rms_y, 0.06);
+  EXPECT_LE(e.rms_theta, ec::deg2rad(2.0));
+}
+
 // rows-arc seed 2 starts beside a missing tree on the clothoid: the next
 // trunk is 4.8 m on, 0.9 m off the line through the first two. Chaining
 // with a straight-line tolerance never found the row, so the robot never

@@ -42,6 +42,7 @@ TEST(TrackerConfig, ShippedFileEqualsTheDefaults) {
   EXPECT_DOUBLE_EQ(c.selection.chain_min_radius, d.selection.chain_min_radius);
   EXPECT_DOUBLE_EQ(c.validity.consensus_length, d.validity.consensus_length);
   EXPECT_DOUBLE_EQ(c.validity.max_curvature, d.validity.max_curvature);
+  EXPECT_DOUBLE_EQ(c.validity.consensus_prior_gate, d.validity.consensus_prior_gate);
 }
 
 // The indoor profile is the shipped file with its documented changes.
@@ -76,5 +77,6 @@ TEST(TrackerConfig, ErrorsNameTheField) {
   EXPECT_THAT(error_of("selection: {chain_min_radius: -5}\n"), HasSubstr("selection.chain_min_radius"));
   EXPECT_THAT(error_of("validity: {consensus_length: -1}\n"), HasSubstr("validity.consensus_length"));
   EXPECT_THAT(error_of("validity: {max_curvature: -0.1}\n"), HasSubstr("validity.max_curvature"));
+  EXPECT_THAT(error_of("validity: {consensus_prior_gate: -1}\n"), HasSubstr("validity.consensus_prior_gate"));
   EXPECT_EQ(error_of(""), "");
 }

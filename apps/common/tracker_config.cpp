@@ -148,10 +148,13 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
   }
   if (const YAML::Node v = root["validity"]) {
     r.check_keys(v, "validity", {"min_points", "front_margin", "back_margin", "max_rms", "outlier_min",
-                                 "consensus_threshold", "consensus_length", "max_curvature"});
+                                 "consensus_threshold", "consensus_length", "consensus_prior_gate",
+                                 "max_curvature"});
     r.number(v, "validity", "consensus_threshold", c.validity.consensus_threshold);
     r.number(v, "validity", "consensus_length", c.validity.consensus_length);
     r.number(v, "validity", "max_curvature", c.validity.max_curvature);
+    r.number(v, "validity", "consensus_prior_gate", c.validity.consensus_prior_gate);
+    require(r, v, "validity.consensus_prior_gate", c.validity.consensus_prior_gate >= 0.0, "must be >= 0 (0: no prior)");
     require(r, v, "validity.max_curvature", c.validity.max_curvature >= 0.0, "must be >= 0 (0: no limit)");
     require(r, v, "validity.consensus_length", c.validity.consensus_length >= 0.0, "must be >= 0 (0: equal votes)");
     r.number(v, "validity", "outlier_min", c.validity.outlier_min);

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <deque>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
@@ -99,7 +100,8 @@ Eigen::Vector2d to_robot(const Eigen::Vector2d& p, const data::Pose2& robot) {
 // (length > 0): of two sets of the same size, the one with the trunks beside
 // the robot wins (the set of far weeds used to win such ties on cost).
 std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector2d>& pts, const data::Pose2& robot,
-                                                 double threshold, double max_curvature, double length) {
+                                                 double threshold, double max_curvature, double length,
+                                                 const double* prior = nullptr, double prior_gate = 0.0) {
   const std::size_t n = pts.size();
   if (n < 4 || n > 40) return pts;
   std::vector<Eigen::Vector2d> r(n);
@@ -121,6 +123,7 @@ std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector
         a << 1, x0, x0 * x0, 1, x1, x1 * x1, 1, x2, x2 * x2;
         const Eigen::Vector3d q = a.colPivHouseholderQr().solve(Eigen::Vector3d(r[i].y(), r[j].y(), r[k].y()));
         if (!q.allFinite() || std::abs(2.0 * q(2)) > max_curvature) continue;
+        if (prior && std::abs(q(0) - *prior) > prior_gate) continue;
         std::size_t count = 0;
         double votes = 0.0, cost = 0.0;
         for (std::size_t m = 0; m < n; ++m) {
@@ -141,7 +144,10 @@ std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector
       }
     }
   }
-  if (2 * best_count < n) return pts;  // no clear consensus: leave it to the fit
+  if (2 * best_count < n) {
+    // No clear consensus: with a prior, try without it; else leave it to the fit.
+    return prior ? quadratic_consensus(pts, robot, threshold, max_curvature, length) : pts;
+  }
   std::vector<Eigen::Vector2d> out;
   for (std::size_t i = 0; i < n; ++i) {
     const double x = r[i].x();
@@ -548,8 +554,18 @@ EdgeEstimate EdgeTracker::process(const ScanInput& in) {
     // quadratic bends to a weed beside the row and drops the trunk next to it.
     const double r_min = config_.selection.chain_min_radius;
     const double max_curvature = r_min > 0.0 ? 1.0 / r_min : 0.1;
+    // While tracking, the row beside the robot moves a few cm per scan: a
+    // quadratic that puts it further than the gate from the previous Γ
+    // there is a weed's, not the row's.
+    std::optional<double> prior;
+    const bool same_side = (last_y_ > 0.0) == (in.side == control::Side::Right);
+    const double pg = config_.validity.consensus_prior_gate;
+    if (tracking_ && same_side && pg > 0.0) {
+      const auto foot = last_curve_.project({robot.x, robot.y, robot.yaw});
+      prior = to_robot(foot.foot, robot).y();
+    }
     auto consensus = quadratic_consensus(out.edge_points, robot, config_.validity.consensus_threshold, max_curvature,
-                                         config_.validity.consensus_length);
+                                         config_.validity.consensus_length, prior ? &*prior : nullptr, pg);
     if (static_cast<int>(consensus.size()) >= config_.validity.min_points) out.edge_points = std::move(consensus);
   }
   EdgeFit f = fit(out.edge_points, robot);

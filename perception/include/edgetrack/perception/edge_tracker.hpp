@@ -59,6 +59,11 @@ struct ValidityConfig {
   // distance along the robot: the trunks beside the robot, which set y,
   // outvote weeds and branch tips far ahead (0: every vote counts 1).
   double consensus_length = 10.0;
+  // m: while tracking, the consensus quadratic must pass this close to the
+  // previous Γ beside the robot (a weed's quadratic jumps tens of cm there);
+  // when none of the quadratics that do holds half the points, the gate runs
+  // without it (0: no prior).
+  double consensus_prior_gate = 0.10;
   // 1/m: an edge curving harder than this at the robot is not a tree row
   // (twice the tightest row of the suite, R 20 m): with three or four edge
   // points left, one weed bends the spline that far (0: no limit; the indoor
