@@ -64,6 +64,7 @@ std::vector<LoopCase> loop_plan(bool quick) {
   indoor.world = "indoor";
   indoor.kind = RobotKind::SkidSteer;
   indoor.y_d = 1.0;
+  indoor.indoor_profile = true;  // as a user would run it (docs/perception.md)
   out.push_back(indoor);
   // The same course with the true Frenet state fed to the controller:
   // separates what control does at the corners from what perception sees.

@@ -134,7 +134,15 @@ FollowConfig make_config(const FollowOptions& o) {
   cfg.safety.coast_distance = o.coast_distance;
   cfg.y_d = o.y_d;
   cfg.true_state = o.true_state;
-  if (!o.config.empty()) cfg.tracker = load_tracker_config(o.config);
+  if (!o.config.empty()) {
+    cfg.tracker = load_tracker_config(o.config);
+  } else if (o.world == "indoor") {
+    // Walls and shelf legs, not tree rows: the row-only gates would drop the
+    // corners (docs/perception.md, indoor profile).
+    cfg.tracker = perception::indoor_profile();
+    spdlog::info("follow: world 'indoor' without --config: the indoor perception profile "
+                 "(config/perception-indoor.yaml)");
+  }
   return cfg;
 }
 

@@ -97,7 +97,7 @@ LoopResult run_loop(const LoopCase& c, const perception::TrackerConfig& tracker,
   cfg.robot = data::robot_preset(c.kind);
   cfg.robot.controller.v_desired = c.speed;
   cfg.y_d = c.y_d;
-  cfg.tracker = tracker;
+  cfg.tracker = c.indoor_profile ? perception::indoor_profile(tracker) : tracker;
   cfg.true_state = c.true_state;
   FollowLoop loop(cfg);
   LoopResult r;

@@ -53,6 +53,7 @@ struct LoopCase {
   std::optional<double> y_d;       // m; empty: the world's
   double speed = 1.0;              // m/s
   bool true_state = false;         // the controller gets the true state (FollowConfig::true_state)
+  bool indoor_profile = false;     // perception::indoor_profile() over the bench's configuration
 };
 
 struct LoopResult {

@@ -115,6 +115,18 @@ struct TrackerConfig {
   ValidityConfig validity{};
 };
 
+// The indoor profile (config/perception-indoor.yaml holds the same): walls,
+// boxes and shelf legs instead of tree rows. Posts of one or two voxel
+// columns are candidates, and the two gates made for rows are off (the
+// quadratic consensus cuts corners and the leg circle, c = 0.33 1/m; walls
+// turn corners harder than max_curvature).
+inline TrackerConfig indoor_profile(TrackerConfig base = {}) {
+  base.cluster.post_min_support = 8;
+  base.validity.consensus_threshold = 0.0;
+  base.validity.max_curvature = 0.0;
+  return base;
+}
+
 struct ScanInput {
   double stamp = 0.0;
   const std::vector<Eigen::Vector3f>* points = nullptr;  // sensor frame
