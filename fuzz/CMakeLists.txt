@@ -37,8 +37,9 @@ edgetrack_add_fuzz_target(groundtruth edgetrack::dataset)
 edgetrack_add_fuzz_target(scan2edge edgetrack::perception)
 
 # The importer's readers (issue 6.1), once import/ is part of the build: the
-# JSON scans here; the ROS bag reader (importer::read_bag on a temp file, with
-# a NullSink) is the next one to add the same way, with a small bag as seed.
+# JSON scans, and ROS bags (importer::read_bag on a temp file: the structural
+# check, then rosbag_storage; seeds written by seed_bag.cpp).
 if(TARGET edgetrack::import)
   edgetrack_add_fuzz_target(json_scan edgetrack::import)
+  edgetrack_add_fuzz_target(bag edgetrack::import)
 endif()

@@ -8,7 +8,7 @@ set(EDGETRACK_ROS_INCLUDE_DIRS
   /usr/include/rcutils /usr/include/ament_index_cpp)
 set(EDGETRACK_ROS_LIBS
   rosbag_storage rostime roscpp_serialization cpp_common console_bridge
-  class_loader rcpputils rcutils ament_index_cpp)
+  class_loader rcpputils rcutils ament_index_cpp roslz4 bz2)
 
 # A missing package fails here, naming the fix, not at link time.
 foreach(lib ${EDGETRACK_ROS_LIBS})
@@ -29,7 +29,9 @@ target_include_directories(edgetrack_ros SYSTEM INTERFACE ${EDGETRACK_ROS_INCLUD
 target_link_libraries(edgetrack_ros INTERFACE ${EDGETRACK_ROS_LIBS})
 
 # The bag reader, alone with the ROS headers.
-add_library(edgetrack_import_rosbag OBJECT src/bag_source.cpp)
+# bag_check.cpp (the structural check rosbag lacks) decompresses bz2/lz4
+# chunks with the libraries rosbag itself uses.
+add_library(edgetrack_import_rosbag OBJECT src/bag_source.cpp src/bag_check.cpp)
 target_include_directories(edgetrack_import_rosbag PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(edgetrack_import_rosbag PRIVATE edgetrack::dataset edgetrack_ros)
 edgetrack_set_warnings(edgetrack_import_rosbag)

@@ -385,6 +385,137 @@ TEST(ImportBag, TruncatedAndNonBagFilesAreErrorsNotCrashes) {
               HasSubstr("not a readable ROS 1 bag"));
 }
 
+// The structural check of import/src/bag_check.cpp: mutated copies of the
+// real room_demo.bag. Without it, the three flips below made rosbag_storage
+// segfault in readHeaderFromBuffer (an index entry's offset is not
+// bounds-checked against its chunk). Layout of room_demo.bag (1 031 557 bytes,
+// found by walking its records): bag header at 13, chunks at 4117 and 796041,
+// the second chunk's index data record at 1027986 (82 entries of 12 bytes
+// from 1028041), the connection record at index_pos 1029025, chunk infos at
+// 1031325 and 1031441.
+TEST(ImportBag, CorruptRecordsAreErrorsNamingTheRecordNotCrashes) {
+  const fs::path dir = temp_dir("corrupt");
+  const fs::path src = kReal / "ros-bags/room_demo.bag";
+  ASSERT_TRUE(fs::exists(src)) << src;
+  std::ifstream in(src, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(bytes.size(), 1031557u);
+  ASSERT_EQ(bytes.substr(1027986 + 8, 5), "conn=");  // the layout above holds
+  ASSERT_EQ(bytes.substr(1027986 + 21, 6), "count=");
+
+  im::NullSink whole;
+  im::read_bag(src.string(), {}, whole);  // the real bag passes the check unchanged
+  EXPECT_EQ(whole.count, 360u);
+
+  auto error = [&](const std::string& name, const std::string& b) {
+    const fs::path p = dir / name;
+    std::ofstream(p, std::ios::binary).write(b.data(), static_cast<std::streamsize>(b.size()));
+    im::NullSink sink;
+    const std::string e = error_of([&] { im::read_bag(p.string(), {}, sink); });
+    EXPECT_THAT(e, HasSubstr(p.string() + ": not a readable ROS 1 bag: ")) << name;
+    return e;
+  };
+  auto with = [&](std::size_t pos, const std::string& put) {
+    std::string b = bytes;
+    b.replace(pos, put.size(), put);
+    return b;
+  };
+  auto u32 = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+  auto u64 = [](std::uint64_t v) { return std::string(reinterpret_cast<const char*>(&v), 8); };
+
+  // The flips of the earlier mutation run that crashed rosbag (position, new byte).
+  const std::vector<std::vector<std::pair<std::size_t, char>>> crashed = {
+      {{1028400, '\xfa'}, {1028554, '\xc9'}},
+      {{1028413, '\x42'}, {1028552, '\x69'}, {1028696, '\x02'}, {1028952, '\x89'}},
+      {{1028513, '\xba'}, {1028604, '\x66'}, {1028984, '\xd3'}, {1028993, '\x1c'}}};
+  for (std::size_t k = 0; k < crashed.size(); ++k) {
+    std::string b = bytes;
+    for (const auto& [pos, c] : crashed[k]) b[pos] = c;
+    EXPECT_THAT(error("flip" + std::to_string(k) + ".bag", b),
+                testing::AnyOf(HasSubstr("index data record at offset 1027986: entry "),
+                               HasSubstr("in the chunk at offset 796041")))
+        << k;
+  }
+  // The first entry's offset far past the chunk.
+  EXPECT_THAT(error("offset.bag", with(1028041 + 8, u32(0xfffffff0U))),
+              HasSubstr("index data record at offset 1027986: entry 0: offset 4294967280 runs "
+                        "past the chunk's uncompressed size 231896"));
+  // An offset inside the chunk that is not a message record's start.
+  EXPECT_THAT(error("midrecord.bag", with(1028041 + 8, u32(1))),
+              HasSubstr("record at offset 1 in the chunk at offset 796041: "));
+  // Truncations: in the chunk infos, in the last index record, in a chunk, in the header.
+  EXPECT_THAT(error("cut1.bag", bytes.substr(0, 1031500)),
+              HasSubstr("chunk info record at offset 1031441: header length"));
+  EXPECT_THAT(error("cut2.bag", bytes.substr(0, 1029000)),
+              HasSubstr("bag header record at offset 13: index_pos 1029025 lies outside"));
+  EXPECT_THAT(error("cut3.bag", bytes.substr(0, 100)),
+              HasSubstr("bag header record at offset 13: data length 4027 runs past the end of "
+                        "the file (100 bytes)"));
+  EXPECT_THAT(error("cut4.bag", bytes.substr(0, 50)),
+              HasSubstr("bag header record at offset 13: header length 69 runs past"));
+  // A huge index_pos, a zero and a too large chunk_count, one connection too many.
+  const std::size_t index_pos = bytes.find("index_pos=") + 10;
+  const std::size_t chunk_count = bytes.find("chunk_count=") + 12;
+  const std::size_t conn_count = bytes.find("conn_count=") + 11;
+  ASSERT_LT(index_pos, 4096u);
+  EXPECT_THAT(error("index_pos.bag", with(index_pos, u64(1ULL << 62))),
+              HasSubstr("bag header record at offset 13: index_pos 4611686018427387904 lies "
+                        "outside the file"));
+  EXPECT_THAT(error("zero_chunks.bag", with(chunk_count, u32(0))),
+              HasSubstr("bytes follow the 0 chunk info record(s)"));
+  EXPECT_THAT(error("more_chunks.bag", with(chunk_count, u32(3))),
+              HasSubstr("chunk info record at offset 1031557: starts past the end of the file"));
+  EXPECT_THAT(error("more_conns.bag", with(conn_count, u32(2))),
+              HasSubstr("connection record at offset 1031325: op is 6, expected 7"));
+  // The last index record counts one message more than its chunk info.
+  const std::uint32_t count = [&] {
+    std::uint32_t c = 0;
+    std::memcpy(&c, bytes.data() + 1027986 + 27, 4);
+    return c;
+  }();
+  EXPECT_THAT(error("count.bag", with(1027986 + 27, u32(count + 1))),
+              HasSubstr("index data record at offset 1027986: count " + std::to_string(count + 1) +
+                        " disagrees with the chunk info's " + std::to_string(count)));
+  // Not a version 2.0 bag.
+  EXPECT_THAT(error("v12.bag", with(0, "#ROSRECORD V1.2\n")),
+              HasSubstr("does not start with '#ROSBAG V2.0'"));
+}
+
+// bz2 and lz4 chunks: the check decompresses them (to check the index
+// offsets against the real chunk), so compressed bags import as before, and
+// a damaged compressed chunk is an error naming the chunk.
+TEST(ImportBag, CompressedChunksAreCheckedAndImport) {
+  const fs::path dir = temp_dir("compressed");
+  for (const auto c : {rosbag::compression::BZ2, rosbag::compression::LZ4}) {
+    const std::string name = c == rosbag::compression::BZ2 ? "bz2" : "lz4";
+    const std::string bag_path = (dir / (name + ".bag")).string();
+    {
+      rosbag::Bag bag(bag_path, rosbag::bagmode::Write);
+      bag.setCompression(c);
+      bag.setChunkThreshold(512);  // several chunks
+      for (int k = 0; k < 5; ++k) {
+        bag.write("/scan", ros::Time(1.0 + k), laser(1.0 + k, {1.0f, 2.0f, 3.0f}));
+      }
+    }
+    im::NullSink sink;
+    im::read_bag(bag_path, {}, sink);
+    EXPECT_EQ(sink.count, 5u) << name;
+
+    std::ifstream in(bag_path, std::ios::binary);
+    std::string b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::size_t at = b.find("compression=" + name);  // the first chunk's header
+    ASSERT_NE(at, std::string::npos);
+    std::size_t data = b.find("op=\x05", at) + 40;  // well inside its compressed data
+    for (std::size_t i = data; i < data + 16; ++i) b[i] = static_cast<char>(~b[i]);
+    const fs::path bad = dir / (name + "-damaged.bag");
+    std::ofstream(bad, std::ios::binary).write(b.data(), static_cast<std::streamsize>(b.size()));
+    EXPECT_THAT(error_of([&] { im::read_bag(bad.string(), {}, sink); }),
+                testing::AllOf(HasSubstr(": not a readable ROS 1 bag: chunk record at offset 4117"),
+                               HasSubstr(name + " data does not decompress")))
+        << name;
+  }
+}
+
 TEST(ImportBag, ShortPointCloud2DataNamesTheMessage) {
   const fs::path dir = temp_dir("cloud");
   const std::string bag_path = (dir / "d.bag").string();

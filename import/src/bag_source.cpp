@@ -16,6 +16,7 @@
 #include <optional>
 #include <set>
 
+#include "bag_check.hpp"
 #include "edgetrack/import/sources.hpp"
 #include "pose_track.hpp"
 
@@ -268,6 +269,7 @@ void read_open_bag(rosbag::Bag& bag, const std::string& file, const ImportOption
 
 void read_bag(const std::string& path, const ImportOptions& options, ScanSink& sink) {
   const std::string file = std::filesystem::path(path).filename().string();
+  check_bag_structure(path);  // rosbag does not bounds-check a bag's index (bag_check.cpp)
   rosbag::Bag bag;
   try {
     bag.open(path, rosbag::bagmode::Read);
