@@ -476,6 +476,17 @@ TEST(ImportBag, CorruptRecordsAreErrorsNamingTheRecordNotCrashes) {
   EXPECT_THAT(error("count.bag", with(1027986 + 27, u32(count + 1))),
               HasSubstr("index data record at offset 1027986: count " + std::to_string(count + 1) +
                         " disagrees with the chunk info's " + std::to_string(count)));
+  // A field of the connection record's own header (its data) longer than the
+  // record: ros::Header::parse only checks a field against 10^6 bytes and read
+  // past its buffer (found by fuzz_bag).
+  const std::uint64_t conn_data = [&] {
+    std::uint32_t header_len = 0;
+    std::memcpy(&header_len, bytes.data() + 1029025, 4);
+    return 1029025 + 8 + header_len;
+  }();
+  EXPECT_THAT(error("conn_field.bag", with(conn_data, u32(60000))),
+              HasSubstr("connection record at offset 1029025: a field of the connection header "
+                        "runs past its"));
   // Not a version 2.0 bag.
   EXPECT_THAT(error("v12.bag", with(0, "#ROSRECORD V1.2\n")),
               HasSubstr("does not start with '#ROSBAG V2.0'"));

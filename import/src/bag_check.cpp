@@ -62,11 +62,13 @@ struct Source {
   }
 };
 
+using Fields = std::map<std::string, std::string, std::less<>>;
+
 struct Record {
   std::uint64_t pos = 0;
   std::uint64_t data_pos = 0;
   std::uint32_t data_len = 0;
-  std::map<std::string, std::string, std::less<>> fields;
+  Fields fields;
 };
 
 class Checker {
@@ -77,6 +79,28 @@ class Checker {
                          const std::string& what) const {
     throw ImportError(path_ + ": not a readable ROS 1 bag: " + kind + " record at offset " +
                       std::to_string(pos) + s.in + ": " + what);
+  }
+
+  // The <len><name>=<value> fields of `len` bytes at `at`. rosbag parses them
+  // with ros::Header::parse, which checks a field's length only against 10^6,
+  // not against the bytes left (the fuzzer's first finding).
+  Fields fields(const Source& s, std::uint64_t at, std::uint64_t len, const char* kind,
+                std::uint64_t pos, const char* what) const {
+    Fields out;
+    const std::string h = s.bytes(at, len);
+    for (std::uint64_t q = 0; q < len;) {
+      std::uint32_t n = 0;
+      if (q + 4 <= len) std::memcpy(&n, h.data() + q, 4);
+      if (q + 4 > len || q + 4 + n > len) {
+        fail(kind, pos, s, std::string("a field of the ") + what + " runs past its " + std::to_string(len) + " bytes");
+      }
+      const std::string_view f(h.data() + q + 4, n);
+      const auto eq = f.find('=');
+      if (eq == std::string_view::npos) fail(kind, pos, s, std::string("a field of the ") + what + " has no '='");
+      out[std::string(f.substr(0, eq))] = std::string(f.substr(eq + 1));
+      q += 4 + n;
+    }
+    return out;
   }
 
   // The record at pos, its header parsed; op must be `op`. With data_in_source,
@@ -92,19 +116,7 @@ class Checker {
     }
     Record r;
     r.pos = pos;
-    const std::string h = s.bytes(pos + 4, header_len);
-    for (std::uint64_t q = 0; q < header_len;) {
-      std::uint32_t n = 0;
-      if (q + 4 <= header_len) std::memcpy(&n, h.data() + q, 4);
-      if (q + 4 > header_len || q + 4 + n > header_len) {
-        fail(kind, pos, s, "a header field runs past the header's " + std::to_string(header_len) + " bytes");
-      }
-      const std::string_view f(h.data() + q + 4, n);
-      const auto eq = f.find('=');
-      if (eq == std::string_view::npos) fail(kind, pos, s, "a header field has no '='");
-      r.fields[std::string(f.substr(0, eq))] = std::string(f.substr(eq + 1));
-      q += 4 + n;
-    }
+    r.fields = fields(s, pos + 4, header_len, kind, pos, "header");
     const auto it = r.fields.find("op");
     if (it == r.fields.end() || it->second.size() != 1) fail(kind, pos, s, "no one-byte 'op' field");
     if (static_cast<std::uint8_t>(it->second[0]) != op) {
@@ -172,8 +184,7 @@ class Checker {
     conns_.insert(num<std::uint32_t>(r, s, kind, "conn"));
     if (r.fields.count("topic") == 0) fail(kind, pos, s, "field 'topic' is missing");
     // The data is itself a header (type, md5sum, message_definition...).
-    const std::uint64_t len = r.data_len < 4 ? 0 : s.u32(r.data_pos);
-    if (r.data_len < 4 || len + 4 > r.data_len) fail(kind, pos, s, "the connection header runs past the record");
+    fields(s, r.data_pos, r.data_len, kind, pos, "connection header");
     return r.data_pos + r.data_len;
   }
 
