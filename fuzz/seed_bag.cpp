@@ -33,7 +33,8 @@ sensor_msgs::LaserScan laser(double t) {
   m.angle_max = m.angle_min + 12 * m.angle_increment;
   m.range_min = 0.1f;
   m.range_max = 20.0f;
-  for (int i = 0; i < 13; ++i) m.ranges.push_back(i == 3 ? NAN : 2.0f + 0.1f * static_cast<float>(i));
+  for (int i = 0; i < 13; ++i)
+    m.ranges.push_back(i == 3 ? NAN : 2.0f + 0.1f * static_cast<float>(i));
   return m;
 }
 

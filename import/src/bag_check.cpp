@@ -33,7 +33,7 @@ constexpr std::uint8_t kOpChunk = 0x05;
 constexpr std::uint8_t kOpChunkInfo = 0x06;
 constexpr std::uint8_t kOpConnection = 0x07;
 constexpr std::string_view kMagic = "#ROSBAG V2.0\n";
-constexpr std::uint64_t kIndexEntryBytes = 12;   // time sec, nsec, offset (u32 each)
+constexpr std::uint64_t kIndexEntryBytes = 12;     // time sec, nsec, offset (u32 each)
 constexpr std::uint64_t kChunkInfoEntryBytes = 8;  // conn, count (u32 each)
 // rosbag allocates a record header and a whole uncompressed chunk at once.
 constexpr std::uint64_t kMaxHeaderBytes = 16ULL << 20;
@@ -92,11 +92,14 @@ class Checker {
       std::uint32_t n = 0;
       if (q + 4 <= len) std::memcpy(&n, h.data() + q, 4);
       if (q + 4 > len || q + 4 + n > len) {
-        fail(kind, pos, s, std::string("a field of the ") + what + " runs past its " + std::to_string(len) + " bytes");
+        fail(kind, pos, s,
+             std::string("a field of the ") + what + " runs past its " + std::to_string(len) +
+                 " bytes");
       }
       const std::string_view f(h.data() + q + 4, n);
       const auto eq = f.find('=');
-      if (eq == std::string_view::npos) fail(kind, pos, s, std::string("a field of the ") + what + " has no '='");
+      if (eq == std::string_view::npos)
+        fail(kind, pos, s, std::string("a field of the ") + what + " has no '='");
       out[std::string(f.substr(0, eq))] = std::string(f.substr(eq + 1));
       q += 4 + n;
     }
@@ -108,26 +111,31 @@ class Checker {
   Record read(const Source& s, std::uint64_t pos, const char* kind, std::uint8_t op,
               bool data_in_source = true) const {
     const std::string end = s.file ? "the file (" : "the chunk (";
-    if (pos + 4 > s.size) fail(kind, pos, s, "starts past the end of " + end + std::to_string(s.size) + " bytes)");
+    if (pos + 4 > s.size)
+      fail(kind, pos, s, "starts past the end of " + end + std::to_string(s.size) + " bytes)");
     const std::uint64_t header_len = s.u32(pos);
     if (header_len > kMaxHeaderBytes || pos + 8 + header_len > s.size) {
-      fail(kind, pos, s, "header length " + std::to_string(header_len) + " runs past the end of " +
-                             end + std::to_string(s.size) + " bytes)");
+      fail(kind, pos, s,
+           "header length " + std::to_string(header_len) + " runs past the end of " + end +
+               std::to_string(s.size) + " bytes)");
     }
     Record r;
     r.pos = pos;
     r.fields = fields(s, pos + 4, header_len, kind, pos, "header");
     const auto it = r.fields.find("op");
-    if (it == r.fields.end() || it->second.size() != 1) fail(kind, pos, s, "no one-byte 'op' field");
+    if (it == r.fields.end() || it->second.size() != 1)
+      fail(kind, pos, s, "no one-byte 'op' field");
     if (static_cast<std::uint8_t>(it->second[0]) != op) {
-      fail(kind, pos, s, "op is " + std::to_string(static_cast<std::uint8_t>(it->second[0])) +
-                             ", expected " + std::to_string(op));
+      fail(kind, pos, s,
+           "op is " + std::to_string(static_cast<std::uint8_t>(it->second[0])) + ", expected " +
+               std::to_string(op));
     }
     r.data_pos = pos + 8 + header_len;
     r.data_len = s.u32(r.data_pos - 4);
     if (data_in_source && r.data_pos + r.data_len > s.size) {
-      fail(kind, pos, s, "data length " + std::to_string(r.data_len) + " runs past the end of " +
-                             end + std::to_string(s.size) + " bytes)");
+      fail(kind, pos, s,
+           "data length " + std::to_string(r.data_len) + " runs past the end of " + end +
+               std::to_string(s.size) + " bytes)");
     }
     return r;
   }
@@ -136,8 +144,9 @@ class Checker {
   T num(const Record& r, const Source& s, const char* kind, const char* name) const {
     const auto it = r.fields.find(name);
     if (it == r.fields.end() || it->second.size() != sizeof(T)) {
-      fail(kind, r.pos, s, std::string("field '") + name + "' is missing or not " +
-                               std::to_string(sizeof(T)) + " bytes");
+      fail(kind, r.pos, s,
+           std::string("field '") + name + "' is missing or not " + std::to_string(sizeof(T)) +
+               " bytes");
     }
     T v{};
     std::memcpy(&v, it->second.data(), sizeof(T));
@@ -149,8 +158,9 @@ class Checker {
     if (!in) throw ImportError(path_ + ": cannot open");
     Source file{&in, {}, static_cast<std::uint64_t>(in.tellg()), ""};
     if (file.size < kMagic.size() || file.bytes(0, kMagic.size()) != kMagic) {
-      throw ImportError(path_ + ": not a readable ROS 1 bag: does not start with '#ROSBAG V2.0' "
-                                "(only bag format 2.0 is read)");
+      throw ImportError(path_ +
+                        ": not a readable ROS 1 bag: does not start with '#ROSBAG V2.0' "
+                        "(only bag format 2.0 is read)");
     }
     const char* kind = "bag header";
     const Record bh = read(file, kMagic.size(), kind, kOpBagHeader);
@@ -158,10 +168,12 @@ class Checker {
     const auto conn_count = num<std::uint32_t>(bh, file, kind, "conn_count");
     const auto chunk_count = num<std::uint32_t>(bh, file, kind, "chunk_count");
     chunks_begin_ = bh.data_pos + bh.data_len;
-    if (index_pos == 0) fail(kind, bh.pos, file, "index_pos is 0: unindexed (rosbag reindex repairs it)");
+    if (index_pos == 0)
+      fail(kind, bh.pos, file, "index_pos is 0: unindexed (rosbag reindex repairs it)");
     if (index_pos < chunks_begin_ || index_pos >= file.size) {
-      fail(kind, bh.pos, file, "index_pos " + std::to_string(index_pos) + " lies outside the file's " +
-                                   std::to_string(chunks_begin_) + ".." + std::to_string(file.size) + " bytes");
+      fail(kind, bh.pos, file,
+           "index_pos " + std::to_string(index_pos) + " lies outside the file's " +
+               std::to_string(chunks_begin_) + ".." + std::to_string(file.size) + " bytes");
     }
     index_pos_ = index_pos;
     std::uint64_t pos = index_pos;
@@ -169,10 +181,10 @@ class Checker {
     std::vector<std::pair<std::uint64_t, std::map<std::uint32_t, std::uint32_t>>> infos;
     for (std::uint32_t i = 0; i < chunk_count; ++i) pos = chunk_info(file, pos, infos);
     if (pos != file.size) {
-      fail("chunk info", pos, file, std::to_string(file.size - pos) + " bytes follow the " +
-                                        std::to_string(chunk_count) + " chunk info record(s) and " +
-                                        std::to_string(conn_count) +
-                                        " connection record(s) the bag header counts");
+      fail("chunk info", pos, file,
+           std::to_string(file.size - pos) + " bytes follow the " + std::to_string(chunk_count) +
+               " chunk info record(s) and " + std::to_string(conn_count) +
+               " connection record(s) the bag header counts");
     }
     for (const auto& [chunk_pos, counts] : infos) chunk(file, chunk_pos, counts);
   }
@@ -199,18 +211,21 @@ class Checker {
     num<std::uint64_t>(r, s, kind, "end_time");
     const std::uint64_t count = num<std::uint32_t>(r, s, kind, "count");
     if (count * kChunkInfoEntryBytes > r.data_len) {
-      fail(kind, pos, s, "count " + std::to_string(count) + " needs " +
-                             std::to_string(count * kChunkInfoEntryBytes) + " data bytes, the record has " +
-                             std::to_string(r.data_len));
+      fail(kind, pos, s,
+           "count " + std::to_string(count) + " needs " +
+               std::to_string(count * kChunkInfoEntryBytes) + " data bytes, the record has " +
+               std::to_string(r.data_len));
     }
     if (chunk_pos < chunks_begin_ || chunk_pos >= index_pos_) {
-      fail(kind, pos, s, "chunk_pos " + std::to_string(chunk_pos) + " lies outside the chunk section " +
-                             std::to_string(chunks_begin_) + ".." + std::to_string(index_pos_));
+      fail(kind, pos, s,
+           "chunk_pos " + std::to_string(chunk_pos) + " lies outside the chunk section " +
+               std::to_string(chunks_begin_) + ".." + std::to_string(index_pos_));
     }
     std::map<std::uint32_t, std::uint32_t> counts;  // conn -> messages (rosbag keeps a map too)
     for (std::uint64_t i = 0; i < count; ++i) {
       const std::uint32_t conn = s.u32(r.data_pos + i * kChunkInfoEntryBytes);
-      if (!conns_.count(conn)) fail(kind, pos, s, "connection " + std::to_string(conn) + " has no connection record");
+      if (!conns_.count(conn))
+        fail(kind, pos, s, "connection " + std::to_string(conn) + " has no connection record");
       counts[conn] = s.u32(r.data_pos + i * kChunkInfoEntryBytes + 4);
     }
     infos.emplace_back(chunk_pos, std::move(counts));
@@ -224,12 +239,14 @@ class Checker {
     std::string raw = s.bytes(r.data_pos, r.data_len);
     if (compression == "none") {
       if (size != r.data_len) {
-        fail(kind, r.pos, s, "uncompressed, but 'size' " + std::to_string(size) + " differs from its data length " +
-                                 std::to_string(r.data_len));
+        fail(kind, r.pos, s,
+             "uncompressed, but 'size' " + std::to_string(size) + " differs from its data length " +
+                 std::to_string(r.data_len));
       }
       return raw;
     }
-    if (size > kMaxChunkBytes) fail(kind, r.pos, s, "'size' " + std::to_string(size) + " is over 1 GiB");
+    if (size > kMaxChunkBytes)
+      fail(kind, r.pos, s, "'size' " + std::to_string(size) + " is over 1 GiB");
     std::string out(size, '\0');
     auto n = static_cast<unsigned int>(size);
     bool ok = false;
@@ -240,17 +257,21 @@ class Checker {
     } else {
       fail(kind, r.pos, s, "unknown compression '" + compression + "'");
     }
-    if (!ok || n != size) fail(kind, r.pos, s, compression + " data does not decompress to 'size' " + std::to_string(size) + " bytes");
+    if (!ok || n != size)
+      fail(kind, r.pos, s,
+           compression + " data does not decompress to 'size' " + std::to_string(size) + " bytes");
     return out;
   }
 
-  void chunk(const Source& s, std::uint64_t pos, const std::map<std::uint32_t, std::uint32_t>& counts) {
+  void chunk(const Source& s, std::uint64_t pos,
+             const std::map<std::uint32_t, std::uint32_t>& counts) {
     const char* kind = "chunk";
     const Record r = read(s, pos, kind, kOpChunk);
     const auto it = r.fields.find("compression");
     if (it == r.fields.end()) fail(kind, pos, s, "field 'compression' is missing");
     const std::uint64_t size = num<std::uint32_t>(r, s, kind, "size");
-    if (r.data_pos + r.data_len > index_pos_) fail(kind, pos, s, "data runs past index_pos " + std::to_string(index_pos_));
+    if (r.data_pos + r.data_len > index_pos_)
+      fail(kind, pos, s, "data runs past index_pos " + std::to_string(index_pos_));
     const std::string data = chunk_data(s, r, it->second, size);
     const Source mem{nullptr, data, size, " in the chunk at offset " + std::to_string(pos)};
 
@@ -268,15 +289,19 @@ class Checker {
       const std::uint64_t count = num<std::uint32_t>(ir, s, ik, "count");
       const auto c = counts.find(conn);
       if (c == counts.end() || !seen.insert(conn).second) {
-        fail(ik, at, s, "connection " + std::to_string(conn) + " is not one the chunk info lists (or comes twice)");
+        fail(ik, at, s,
+             "connection " + std::to_string(conn) +
+                 " is not one the chunk info lists (or comes twice)");
       }
       if (count != c->second) {
-        fail(ik, at, s, "count " + std::to_string(count) + " disagrees with the chunk info's " +
-                            std::to_string(c->second) + " messages of connection " + std::to_string(conn));
+        fail(ik, at, s,
+             "count " + std::to_string(count) + " disagrees with the chunk info's " +
+                 std::to_string(c->second) + " messages of connection " + std::to_string(conn));
       }
       const std::uint64_t bytes = count * kIndexEntryBytes;
       if (bytes > ir.data_len || ir.data_pos + bytes > index_pos_) {
-        fail(ik, at, s, std::to_string(count) + " entries run past the record or the chunk section");
+        fail(ik, at, s,
+             std::to_string(count) + " entries run past the record or the chunk section");
       }
       const std::string e = s.bytes(ir.data_pos, bytes);
       for (std::uint64_t i = 0; i < count; ++i) {
@@ -284,15 +309,20 @@ class Checker {
         std::uint32_t offset = 0;
         std::memcpy(&nsec, e.data() + i * kIndexEntryBytes + 4, 4);
         std::memcpy(&offset, e.data() + i * kIndexEntryBytes + 8, 4);
-        if (nsec >= 1000000000U) fail(ik, at, s, "entry " + std::to_string(i) + ": nsec " + std::to_string(nsec) + " is not below 10^9");
+        if (nsec >= 1000000000U)
+          fail(ik, at, s,
+               "entry " + std::to_string(i) + ": nsec " + std::to_string(nsec) +
+                   " is not below 10^9");
         if (offset >= size) {
-          fail(ik, at, s, "entry " + std::to_string(i) + ": offset " + std::to_string(offset) +
-                              " runs past the chunk's uncompressed size " + std::to_string(size));
+          fail(ik, at, s,
+               "entry " + std::to_string(i) + ": offset " + std::to_string(offset) +
+                   " runs past the chunk's uncompressed size " + std::to_string(size));
         }
         const Record m = read(mem, offset, "message data", kOpMessage);
         if (num<std::uint32_t>(m, mem, "message data", "conn") != conn) {
-          fail("message data", offset, mem, "belongs to another connection than index entry " + std::to_string(i) +
-                                                " of the index data at offset " + std::to_string(at));
+          fail("message data", offset, mem,
+               "belongs to another connection than index entry " + std::to_string(i) +
+                   " of the index data at offset " + std::to_string(at));
         }
       }
       at = ir.data_pos + bytes;
