@@ -34,6 +34,7 @@ struct FollowOptions {
   std::string robot_config;  // robot YAML
   std::optional<double> length;
   double coast_distance = 1.5;
+  bool obstacle_stop = false;
   bool no_window = false;
   bool no_video = false;
   bool true_state = false;
@@ -134,6 +135,8 @@ FollowConfig make_config(const FollowOptions& o) {
   cfg.safety.coast_distance = o.coast_distance;
   cfg.y_d = o.y_d;
   cfg.true_state = o.true_state;
+  // Rigid structures indoors: never drive into what the map shows.
+  cfg.safety.obstacle_stop = o.obstacle_stop || o.world == "indoor";
   if (!o.config.empty()) {
     cfg.tracker = load_tracker_config(o.config);
   } else if (o.world == "indoor") {
@@ -235,6 +238,10 @@ void register_follow(CLI::App& app) {
   cmd->add_option("--coast-distance", o->coast_distance,
                   "m driven on the last valid edge after the estimate becomes invalid, then stop")
       ->capture_default_str();
+  cmd->add_flag("--obstacle-stop", o->obstacle_stop,
+                "Stop (status obstacle) when an occupied map point is inside the footprint or up to 0.3 m "
+                "ahead of it, whatever the edge says (always on for --world indoor; off in rows, where "
+                "branches reach into the alley)");
   cmd->add_flag("--no-window", o->no_window, "Never open a window");
   cmd->add_flag("--no-video", o->no_video, "Do not write run.mp4 (faster)");
   cmd->add_flag("--true-state", o->true_state,

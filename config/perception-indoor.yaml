@@ -1,11 +1,14 @@
 # edgetrack perception configuration for indoor structures (boxes, walls,
 # shelf legs: the paper's indoor course), scan2edge/follow --config. It is
-# config/perception.yaml (the defaults) with two changes, both for what tree
-# rows do not have (docs/perception.md, "Indoor profile"):
+# config/perception.yaml (the defaults) with three changes, all for what tree
+# rows do not have (docs/perception.md, "Indoor profile"); perception::
+# indoor_profile() is the same, and bench and `follow --world indoor` use it
+# when no --config is given:
 #  - cluster.post_min_support 8: shelf legs (4 cm, one voxel column) are kept;
 #  - validity.consensus_threshold 0: no quadratic consensus gate (it holds
-#    |c| <= 0.1 1/m and cuts corners and the R 3 m circle of legs; it is there
-#    for weeds and branch tips beside tree rows).
+#    |2c| <= 0.05 1/m and cuts corners and the R 3 m circle of legs; it is
+#    there for weeds and branch tips beside tree rows);
+#  - validity.max_curvature 0: walls turn corners.
 # Every key not written here takes its default (config/perception.yaml).
 cluster:
   post_min_support: 8    # raw points that keep a cluster of < min_points columns (posts, legs)

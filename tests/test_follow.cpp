@@ -115,5 +115,21 @@ TEST(Follow, TrueStateGoesRoundTheIndoorCourse) {
   EXPECT_GT(r.min_clearance, 0.3) << "closest obstacle at s = " << r.min_clearance_s;
 }
 
+// With perception the indoor course is not completed yet (the edge goes
+// wrong at the circle of shelf legs, README), but the robot must never
+// touch a structure: the obstacle stop holds it off what the map shows.
+// Without the stop this run overlapped a leg by 10 cm.
+TEST(Follow, IndoorCourseWithPerceptionNeverTouchesAStructure) {
+  LoopCase c;
+  c.name = "indoor";
+  c.world = "indoor";
+  c.kind = control::RobotKind::SkidSteer;
+  c.y_d = 1.0;
+  c.indoor_profile = true;
+  const LoopResult r = run_loop(c, perception::TrackerConfig{}, nullptr);
+  EXPECT_GT(r.min_clearance, 0.05) << "closest obstacle at s = " << r.min_clearance_s;
+  EXPECT_GT(r.summary.distance, 10.0) << "it gets past the boxes and the door block";
+}
+
 }  // namespace
 }  // namespace edgetrack::apps

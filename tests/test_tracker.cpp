@@ -422,7 +422,7 @@ TEST(EdgeTrackerStructures, SideSwitchReacquiresTheStructureOnTheNewSide) {
 
 // Posts on a 6 m radius (c = 0.17 1/m), much tighter than any tree row: the
 // default profile says invalid, with its reason, rather than follow it; with
-// no limit (the indoor profile) the same posts give a valid edge.
+// the limit off (as in the indoor profile) the same posts give a valid edge.
 TEST(EdgeTrackerStructures, CurvatureNoRowHasIsInvalidUnlessTheLimitIsOff) {
   Scene scene;
   const double r = 6.0;

@@ -98,6 +98,7 @@ LoopResult run_loop(const LoopCase& c, const perception::TrackerConfig& tracker,
   cfg.robot.controller.v_desired = c.speed;
   cfg.y_d = c.y_d;
   cfg.tracker = c.indoor_profile ? perception::indoor_profile(tracker) : tracker;
+  cfg.safety.obstacle_stop = c.indoor_profile;  // rigid structures: never drive into what the map shows
   cfg.true_state = c.true_state;
   FollowLoop loop(cfg);
   LoopResult r;

@@ -7,6 +7,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "common/footprint.hpp"
 #include "edgetrack/control/laws.hpp"
 #include "edgetrack/data/raycaster.hpp"
 #include "edgetrack/data/truth.hpp"
@@ -20,6 +21,7 @@ const char* to_string(FollowStatus s) {
     case FollowStatus::RowEnd: return "row_end";
     case FollowStatus::Lost: return "lost";
     case FollowStatus::Stopped: return "stopped";
+    case FollowStatus::Obstacle: return "obstacle";
   }
   return "?";
 }
@@ -58,6 +60,23 @@ EdgeLine true_line(const control::FrenetState& truth, const data::Pose2& robot) 
   const double h = robot.yaw - truth.theta;
   const Eigen::Vector2d n(-std::sin(h), std::cos(h));
   return {Eigen::Vector2d(robot.x, robot.y) - truth.y * n, h, truth.s};
+}
+
+// Occupied map points (odom) in the stop zone: the footprint (from `back`
+// behind the reference point to L1 ahead, ±T), extended by the lookahead
+// ahead and the margin on both sides.
+bool obstacle_ahead(const std::vector<Eigen::Vector2d>& points, const data::Pose2& robot, control::RobotKind kind,
+                    const control::Geometry& g, const SafetyConfig& s) {
+  const double back = footprint_back(kind, g);
+  const double c = std::cos(robot.yaw), sn = std::sin(robot.yaw);
+  for (const auto& p : points) {
+    const double dx = p.x() - robot.x, dy = p.y() - robot.y;
+    const double x = c * dx + sn * dy, y = -sn * dx + c * dy;
+    if (x >= -back && x <= g.front_length + s.obstacle_lookahead && std::abs(y) <= g.half_track + s.obstacle_margin) {
+      return true;
+    }
+  }
+  return false;
 }
 
 bool agrees(const control::FrenetState& a, const control::FrenetState& b, const SafetyConfig& c) {
@@ -259,6 +278,11 @@ const FollowStep& FollowLoop::step() {
     if (!drive) f.status = m.row_end_seen ? FollowStatus::RowEnd : FollowStatus::Lost;
   }
 
+  if (drive && safety.obstacle_stop &&
+      obstacle_ahead(f.estimate.map_points, odom2, m.cfg.robot.controller.kind, m.cfg.robot.controller.geometry, safety)) {
+    drive = false;
+    f.status = FollowStatus::Obstacle;
+  }
   if (drive) {
     // The coasting speed goes through the controller's own v_desired so its
     // saturations and speed profile still apply.
@@ -276,14 +300,18 @@ const FollowStep& FollowLoop::step() {
     f.control = m.controller->step(f.fed, measured, m.dt);
   } else {
     f.control = m.controller->stop(measured, m.dt);
-    if (std::abs(measured.v) < m.cfg.safety.stopped_speed) f.status = FollowStatus::Stopped;
+    // Stopped for an obstacle stays "obstacle" in the log (the run ends the same way).
+    if (std::abs(measured.v) < m.cfg.safety.stopped_speed && f.status != FollowStatus::Obstacle) {
+      f.status = FollowStatus::Stopped;
+    }
   }
 
   m.robot->advance(f.control.command, m.dt);
   f.actual = m.robot->actuators();
 
   // End of the run.
-  if (f.status == FollowStatus::Stopped) {
+  if (f.status == FollowStatus::Stopped ||
+      (f.status == FollowStatus::Obstacle && std::abs(measured.v) < m.cfg.safety.stopped_speed)) {
     if (m.stopped_since < 0.0) m.stopped_since = f.t;
   } else {
     m.stopped_since = -1.0;

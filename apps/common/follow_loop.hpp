@@ -24,7 +24,7 @@ namespace edgetrack::apps {
 //   lost      coasting ran out for any other reason: braking, v = 0 commanded
 //   stopped   v = 0 commanded and the robot's actual speed is below
 //             SafetyConfig::stopped_speed
-enum class FollowStatus { Tracking, Coasting, RowEnd, Lost, Stopped };
+enum class FollowStatus { Tracking, Coasting, RowEnd, Lost, Stopped, Obstacle };
 const char* to_string(FollowStatus status);
 
 struct SafetyConfig {
@@ -33,6 +33,17 @@ struct SafetyConfig {
   double stopped_speed = 0.02;      // m/s: a braking robot below this counts as stopped
   double stop_hold = 2.0;           // s stopped before the run ends
   double acquire_timeout = 5.0;     // s waiting (stopped) for a first valid estimate
+  // Obstacle stop, whatever the edge says: an occupied point of the local
+  // map (EdgeEstimate::map_points) inside the footprint, or up to
+  // obstacle_lookahead past its front and obstacle_margin beside it, stops
+  // the robot (status obstacle). A wrong edge then cannot drive it into what
+  // it sees (the indoor course's shelf legs did). Off by default: in tree
+  // rows branches reach into the alley and a robot brushes them (rows-end
+  // seed 3: a branch 0.3 m beside the 4WS's axis would stop it); on for
+  // rigid structures (`follow --world indoor`, `--obstacle-stop`).
+  bool obstacle_stop = false;
+  double obstacle_lookahead = 0.3;  // m past the front (L1)
+  double obstacle_margin = 0.05;    // m beside the footprint (T)
   // Plausibility gate: a valid estimate is still treated as invalid (the loop
   // coasts, then stops) when its heading error is beyond max_heading, or when
   // it disagrees with the last accepted edge re-projected with odometry by

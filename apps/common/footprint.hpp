@@ -15,6 +15,9 @@ namespace edgetrack::apps {
 // Corners in the frame of `pose`'s parent: rear left, front left, front
 // right, rear right. Skid-steer: the reference point is the centre, so the
 // body reaches wheelbase/2 behind it; car/4WS: 0.3 m behind the rear axle.
+// How far the body reaches behind the reference point.
+double footprint_back(control::RobotKind kind, const control::Geometry& g);
+
 std::array<Eigen::Vector2d, 4> footprint_corners(control::RobotKind kind, const control::Geometry& g,
                                                  const data::Pose2& pose);
 

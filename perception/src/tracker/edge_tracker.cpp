@@ -101,7 +101,7 @@ Eigen::Vector2d to_robot(const Eigen::Vector2d& p, const data::Pose2& robot) {
 // the robot wins (the set of far weeds used to win such ties on cost).
 std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector2d>& pts, const data::Pose2& robot,
                                                  double threshold, double max_curvature, double length,
-                                                 const double* prior = nullptr, double prior_gate = 0.0) {
+                                                 const Eigen::Vector2d* prior = nullptr, double prior_gate = 0.0) {
   const std::size_t n = pts.size();
   if (n < 4 || n > 40) return pts;
   std::vector<Eigen::Vector2d> r(n);
@@ -111,7 +111,6 @@ std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector
     if (length > 0.0) vote[i] = 1.0 / (1.0 + (r[i].x() / length) * (r[i].x() / length));
   }
   double best_votes = 0.0;
-  std::size_t best_count = 0;
   double best_cost = 1e18;
   Eigen::Vector3d best_q = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < n; ++i) {
@@ -123,7 +122,10 @@ std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector
         a << 1, x0, x0 * x0, 1, x1, x1 * x1, 1, x2, x2 * x2;
         const Eigen::Vector3d q = a.colPivHouseholderQr().solve(Eigen::Vector3d(r[i].y(), r[j].y(), r[k].y()));
         if (!q.allFinite() || std::abs(2.0 * q(2)) > max_curvature) continue;
-        if (prior && std::abs(q(0) - *prior) > prior_gate) continue;
+        if (prior) {
+          const double x = prior->x();
+          if (std::abs(q(0) + q(1) * x + q(2) * x * x - prior->y()) > prior_gate) continue;
+        }
         std::size_t count = 0;
         double votes = 0.0, cost = 0.0;
         for (std::size_t m = 0; m < n; ++m) {
@@ -137,14 +139,15 @@ std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector
         }
         if (votes > best_votes + 1e-9 || (votes > best_votes - 1e-9 && cost < best_cost)) {
           best_votes = votes;
-          best_count = count;
           best_cost = cost;
           best_q = q;
         }
       }
     }
   }
-  if (2 * best_count < n) {
+  double total_votes = 0.0;
+  for (double v : vote) total_votes += v;
+  if (2.0 * best_votes < total_votes) {
     // No clear consensus: with a prior, try without it; else leave it to the fit.
     return prior ? quadratic_consensus(pts, robot, threshold, max_curvature, length) : pts;
   }
@@ -286,8 +289,8 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureMode
   }
   std::vector<Eigen::Vector2d> out;
   if (chain.empty()) return out;
-  // Then chain along the row, ahead and behind, each step predicted from the
-  // last two points: a curved row is followed, gaps of missing trees are
+  // Then chain along the row, ahead and behind, each step predicted along
+  // the principal axis of the last few points: a curved row is followed, gaps of missing trees are
   // bridged, and a previous Γ that went wrong cannot hide the trees ahead.
   std::sort(chain.begin(), chain.end(), [](const Cand* a, const Cand* b) { return a->r.x() < b->r.x(); });
   auto taken = [&](const Cand* k) { return std::find(chain.begin(), chain.end(), k) != chain.end(); };
@@ -335,7 +338,7 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureMode
       // A row of radius R leaves the straight prediction by along²/(2R):
       // on an R 25 m row a missing tree (a 5 m step) is 0.5 m off it.
       const double bend = c.chain_min_radius > 0.0 ? along * along / (2.0 * c.chain_min_radius) : 0.0;
-      // Never as far as the next row, wherever the step lands.
+      // At most row_gap, wherever the step lands: the next row is farther.
       if (off > std::min(c.row_gap, c.chain_tolerance + c.chain_tolerance_per_m * along + bend)) continue;
       const double cost = along + 4.0 * off;
       if (cost < best_cost) {
@@ -557,15 +560,15 @@ EdgeEstimate EdgeTracker::process(const ScanInput& in) {
     // While tracking, the row beside the robot moves a few cm per scan: a
     // quadratic that puts it further than the gate from the previous Γ
     // there is a weed's, not the row's.
-    std::optional<double> prior;
+    std::optional<Eigen::Vector2d> prior_at;  // robot frame
     const bool same_side = (last_y_ > 0.0) == (in.side == control::Side::Right);
     const double pg = config_.validity.consensus_prior_gate;
     if (tracking_ && same_side && pg > 0.0) {
       const auto foot = last_curve_.project({robot.x, robot.y, robot.yaw});
-      prior = to_robot(foot.foot, robot).y();
+      if (foot.inside) prior_at = to_robot(foot.foot, robot);
     }
     auto consensus = quadratic_consensus(out.edge_points, robot, config_.validity.consensus_threshold, max_curvature,
-                                         config_.validity.consensus_length, prior ? &*prior : nullptr, pg);
+                                         config_.validity.consensus_length, prior_at ? &*prior_at : nullptr, pg);
     if (static_cast<int>(consensus.size()) >= config_.validity.min_points) out.edge_points = std::move(consensus);
   }
   EdgeFit f = fit(out.edge_points, robot);
@@ -599,10 +602,14 @@ EdgeEstimate EdgeTracker::process(const ScanInput& in) {
   }
   out.curve = f.curve;
   out.has_curve = true;
-  tracking_ = true;
-  last_curve_ = f.curve;
-
   const auto proj = f.curve.project({robot.x, robot.y, robot.yaw});
+  // A curve no row has is not kept as the previous Γ either: the next scan
+  // would gate its candidates and its consensus around it.
+  const double max_c = config_.validity.max_curvature;
+  const bool implausible = max_c > 0.0 && !(std::abs(proj.state.curvature) <= max_c);
+  tracking_ = !implausible;
+  if (!implausible) last_curve_ = f.curve;
+
   double s_first = f.curve.length(), s_last = 0.0;
   for (const auto& p : out.edge_points) {
     const double s = f.curve.project({p.x(), p.y(), 0.0}).state.s;
@@ -619,7 +626,7 @@ EdgeEstimate EdgeTracker::process(const ScanInput& in) {
     has_s_ = true;
   }
   last_xy_ = {robot.x, robot.y};
-  if (config_.validity.max_curvature > 0.0 && std::abs(proj.state.curvature) > config_.validity.max_curvature) {
+  if (implausible) {
     out.status = note + "implausible curvature at the robot";
   } else if (s > s_last + config_.validity.front_margin) {
     out.status = note + "past the end of the structure";

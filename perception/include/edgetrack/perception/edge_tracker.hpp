@@ -52,7 +52,8 @@ struct ValidityConfig {
   double max_rms = 0.25;        // m, residual above which the fit is rejected
   double outlier_min = 0.12;    // m: edge points farther than max(this, 3 MAD) off the fit are dropped
   // m: edge points farther than this from the best quadratic through them
-  // (a consensus over all triples, |c| <= 0.1 1/m) are dropped before the
+  // (a consensus over all triples, |2c| <= 1/selection.chain_min_radius, or
+  // 0.1 1/m when that is 0) are dropped before the
   // fit; 0 disables. Cost ~ n^4 for n edge points (n <= 40).
   double consensus_threshold = 0.10;
   // m: each point's vote in that consensus weighs 1/(1 + (x/L)^2), x its
@@ -61,7 +62,7 @@ struct ValidityConfig {
   double consensus_length = 10.0;
   // m: while tracking, the consensus quadratic must pass this close to the
   // previous Γ beside the robot (a weed's quadratic jumps tens of cm there);
-  // when none of the quadratics that do holds half the points, the gate runs
+  // when none of the quadratics that do holds half the votes, the gate runs
   // without it (0: no prior).
   double consensus_prior_gate = 0.10;
   // 1/m: an edge curving harder than this at the robot is not a tree row
