@@ -3,7 +3,9 @@
 // faces (corners) split into one segment per face by sequential RANSAC lines.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numeric>
+#include <unordered_map>
 
 #include <Eigen/Eigenvalues>
 #include <pcl/ModelCoefficients.h>
@@ -23,8 +25,8 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr to_cloud(const std::vector<Eigen::Vector2d>&
   return cloud;
 }
 
-bool ransac(const std::vector<Eigen::Vector2d>& pts, int model, double threshold, double rmin, double rmax,
-            pcl::ModelCoefficients& coefficients, pcl::PointIndices& inliers) {
+bool ransac_uncached(const std::vector<Eigen::Vector2d>& pts, int model, double threshold, double rmin, double rmax,
+                     pcl::ModelCoefficients& coefficients, pcl::PointIndices& inliers) {
   pcl::SACSegmentation<pcl::PointXYZ> seg;  // seeded: deterministic
   seg.setOptimizeCoefficients(true);
   seg.setModelType(model);
@@ -35,6 +37,58 @@ bool ransac(const std::vector<Eigen::Vector2d>& pts, int model, double threshold
   seg.setInputCloud(to_cloud(pts));
   seg.segment(inliers, coefficients);
   return !inliers.indices.empty();
+}
+
+// Memo of RANSAC results by their exact input. A trunk the sensor no longer
+// sees (behind a 2D LiDAR, occluded) keeps the same raw points in the map
+// scan after scan, and PCL's RANSAC is seeded, so its result depends on the
+// points and parameters alone: reusing it is exact, not an approximation.
+// Two generations of at most kMemoSize entries each (a cheap LRU); one memo
+// per thread.
+class RansacMemo {
+ public:
+  struct Result {
+    bool ok = false;
+    std::vector<float> values;
+    std::vector<int> indices;
+  };
+  const Result* find(const std::string& key) {
+    if (auto it = current_.find(key); it != current_.end()) return &it->second;
+    if (auto it = previous_.find(key); it != previous_.end()) return &store(key, std::move(it->second));
+    return nullptr;
+  }
+  const Result& store(const std::string& key, Result r) {
+    if (current_.size() >= kMemoSize) {
+      previous_.swap(current_);
+      current_.clear();
+    }
+    return current_[key] = std::move(r);
+  }
+
+ private:
+  static constexpr std::size_t kMemoSize = 256;
+  std::unordered_map<std::string, Result> current_, previous_;
+};
+
+bool ransac(const std::vector<Eigen::Vector2d>& pts, int model, double threshold, double rmin, double rmax,
+            pcl::ModelCoefficients& coefficients, pcl::PointIndices& inliers) {
+  thread_local RansacMemo memo;
+  const double params[4] = {static_cast<double>(model), threshold, rmin, rmax};
+  std::string key(sizeof params + pts.size() * sizeof(Eigen::Vector2d), '\0');
+  std::memcpy(key.data(), params, sizeof params);
+  if (!pts.empty()) std::memcpy(key.data() + sizeof params, pts.data(), pts.size() * sizeof(Eigen::Vector2d));
+  const RansacMemo::Result* r = memo.find(key);
+  if (!r) {
+    RansacMemo::Result fresh;
+    fresh.ok = ransac_uncached(pts, model, threshold, rmin, rmax, coefficients, inliers);
+    fresh.values = coefficients.values;
+    fresh.indices = inliers.indices;
+    memo.store(key, std::move(fresh));
+    return !inliers.indices.empty();
+  }
+  coefficients.values = r->values;
+  inliers.indices = r->indices;
+  return r->ok;
 }
 
 // Kasa's algebraic circle fit: least squares on x^2 + y^2 + D x + E y + F = 0.
