@@ -9,6 +9,7 @@ roi_radius: 25.0         # m, coarse bound of the map query
 clear_range: 8.0         # m: rays to points outside the ROI clear free space this far
 max_pose_jump: 3.0       # m between consecutive poses; more resets the map
 resolution_3d: 0.10      # m: map.resolution for 3D sensors
+columns_3d: true         # 3D sensors: the height band goes into the map per (x, y) column (2.5D)
 line_threshold: 0.1      # m, RANSAC line baseline
 map:
   resolution: 0.15       # m (2D sensors; 3D: resolution_3d)

@@ -68,6 +68,30 @@ TEST(LocalMap, RayCastingClearsWhatMovedAway) {
   }
 }
 
+TEST(LocalMap, ColumnsKeepOneVoxelPerColumnWithTheTrueHeight) {
+  ef::LocalMapConfig c;
+  c.columns = true;
+  ef::LocalMap map(c);
+  const Eigen::Vector3d origin(0, 0, 1.5);  // a 3D sensor above the band
+  std::vector<Eigen::Vector3f> band;  // a wall at y = 2 seen at 5 heights of the band
+  for (double z = 0.3; z < 1.05; z += 0.15) {
+    const auto w = wall(2.05, -1.0, 1.0, z);
+    band.insert(band.end(), w.begin(), w.end());
+  }
+  for (int i = 0; i < 3; ++i) map.insert(band, origin);
+  const auto pts = map.occupied_points(origin.cwiseProduct(Eigen::Vector3d(1, 1, 0)), 10.0);
+  // One mean per 0.10 m column along the 2 m wall, not one per height.
+  EXPECT_GE(pts.size(), 19u);
+  EXPECT_LE(pts.size(), 22u);
+  for (const auto& p : pts) {
+    EXPECT_GT(p.z(), 0.35) << "a mean of the band's heights, not a layer at 0";
+    EXPECT_LT(p.z(), 0.95);
+  }
+  // Horizontal rays clear the columns of what left, whatever its height.
+  for (int i = 0; i < 10; ++i) map.insert(wall(4.0, -2.0, 2.0, 0.9), origin);
+  for (const auto& p : map.occupied_points(origin, 10.0)) EXPECT_GT(p.y(), 3.5) << "stale column at y = " << p.y();
+}
+
 TEST(LocalMap, WithoutRayCastingNothingIsCleared) {
   ef::LocalMapConfig c;
   c.ray_cast = false;

@@ -76,6 +76,56 @@ TEST(Clusters, SeparatesTrunksAndKeepsThemWhole) {
   EXPECT_TRUE(ep::euclidean_clusters({}).empty());
 }
 
+// The clusters are the connected components of the "within tolerance"
+// graph: checked against a brute-force union-find on random scatter (the
+// grid search behind PCL's clustering must find every neighbour, also
+// across cell borders and at negative coordinates).
+TEST(Clusters, AreTheComponentsOfTheToleranceGraph) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  std::vector<Eigen::Vector2d> pts;
+  for (int i = 0; i < 400; ++i) pts.emplace_back(u(rng), u(rng));
+  pts.emplace_back(1e7, -1e7);  // far away: its own component
+  ep::ClusterConfig c;
+  c.min_points = 1;
+  std::vector<int> parent(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) parent[i] = static_cast<int>(i);
+  auto root = [&](int i) {
+    while (parent[static_cast<std::size_t>(i)] != i) i = parent[static_cast<std::size_t>(i)];
+    return i;
+  };
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    for (std::size_t j = i + 1; j < pts.size(); ++j) {
+      if ((pts[i] - pts[j]).norm() <= c.tolerance) parent[static_cast<std::size_t>(root(static_cast<int>(i)))] = root(static_cast<int>(j));
+    }
+  }
+  std::vector<std::vector<int>> expected(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) expected[static_cast<std::size_t>(root(static_cast<int>(i)))].push_back(static_cast<int>(i));
+  expected.erase(std::remove_if(expected.begin(), expected.end(), [](const auto& v) { return v.empty(); }), expected.end());
+  auto got = ep::euclidean_clusters(pts, c);
+  std::sort(expected.begin(), expected.end());
+  std::sort(got.begin(), got.end());
+  EXPECT_GT(expected.size(), 5u);  // the scatter is neither one blob nor dust
+  EXPECT_EQ(got, expected);
+}
+
+// The models reuse RANSAC results for an input seen before: the same input
+// gives the same model, and a slightly different one is fitted afresh.
+TEST(Models, RepeatedInputGivesTheSameModel) {
+  std::mt19937 rng(3);
+  const Eigen::Vector2d sensor(0.0, 0.0);
+  auto pts = half_trunk({0.0, 2.0}, 0.12, sensor, 0.004, 40, rng);
+  const auto a = ep::fit_structure(pts, sensor);
+  const auto b = ep::fit_structure(pts, sensor);
+  ASSERT_TRUE(a.circle_fitted);
+  EXPECT_EQ(a.centre, b.centre);
+  EXPECT_EQ(a.radius, b.radius);
+  for (auto& p : pts) p += Eigen::Vector2d(0.5, 0.0);  // the same trunk 0.5 m further right
+  const auto c = ep::fit_structure(pts, sensor);
+  EXPECT_NEAR(c.centre.x(), a.centre.x() + 0.5, 1e-3);
+  EXPECT_NEAR(c.centre.y(), a.centre.y(), 1e-3);
+}
+
 TEST(Ground, RemovesASlopedPlaneAndKeepsTheTrunkBand) {
   std::mt19937 rng(6);
   std::normal_distribution<double> n(0.0, 0.02);

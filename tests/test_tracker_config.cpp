@@ -20,6 +20,7 @@ TEST(TrackerConfig, ShippedFileEqualsTheDefaults) {
   EXPECT_DOUBLE_EQ(c.roi_extra_width, d.roi_extra_width);
   EXPECT_DOUBLE_EQ(c.clear_range, d.clear_range);
   EXPECT_DOUBLE_EQ(c.map.resolution, d.map.resolution);
+  EXPECT_EQ(c.columns_3d, d.columns_3d);
   EXPECT_DOUBLE_EQ(c.map.window, d.map.window);
   EXPECT_EQ(c.map.raw_points_per_voxel, d.map.raw_points_per_voxel);
   EXPECT_DOUBLE_EQ(c.ground.band_max, d.ground.band_max);

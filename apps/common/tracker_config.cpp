@@ -24,7 +24,7 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
   }
   perception::TrackerConfig c;
   if (root.IsNull()) return c;
-  r.check_keys(root, "", {"method", "accumulate", "roi_radius", "roi_extra_width", "clear_range", "max_pose_jump", "resolution_3d", "line_threshold", "map", "ground",
+  r.check_keys(root, "", {"method", "accumulate", "roi_radius", "roi_extra_width", "clear_range", "max_pose_jump", "resolution_3d", "columns_3d", "line_threshold", "map", "ground",
                           "cluster", "model", "selection", "fit", "validity"});
   if (root["method"]) {
     try {
@@ -39,6 +39,7 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
   r.number(root, "", "clear_range", c.clear_range);
   r.number(root, "", "resolution_3d", c.resolution_3d);
   require(r, root, "resolution_3d", c.resolution_3d >= 0.01 && c.resolution_3d <= 1.0, "must be in [0.01, 1] m");
+  r.boolean(root, "", "columns_3d", c.columns_3d);
   r.number(root, "", "max_pose_jump", c.max_pose_jump);
   r.number(root, "", "line_threshold", c.line_threshold);
   if (const YAML::Node m = root["map"]) {
@@ -60,11 +61,13 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
     require(r, m, "map.prob_miss", c.map.prob_miss > 0.0 && c.map.prob_miss < 0.5, "must be in (0, 0.5)");
   }
   if (const YAML::Node g = root["ground"]) {
-    r.check_keys(g, "ground", {"distance", "iterations", "max_slope_deg", "voxel", "band_min", "band_max"});
+    r.check_keys(g, "ground", {"distance", "iterations", "max_slope_deg", "voxel", "max_points", "band_min", "band_max"});
     r.number(g, "ground", "distance", c.ground.distance);
     r.integer(g, "ground", "iterations", c.ground.iterations);
     r.number(g, "ground", "max_slope_deg", c.ground.max_slope_deg);
     r.number(g, "ground", "voxel", c.ground.voxel);
+    r.integer(g, "ground", "max_points", c.ground.max_points);
+    require(r, g, "ground.max_points", c.ground.max_points >= 0, "must be >= 0 (0: all)");
     r.number(g, "ground", "band_min", c.ground.band_min);
     r.number(g, "ground", "band_max", c.ground.band_max);
     require(r, g, "ground.band_max", c.ground.band_max > c.ground.band_min, "must be above band_min");

@@ -131,9 +131,11 @@ void LocalMap::insert(const std::vector<Eigen::Vector3f>& points, const Eigen::V
   const double max2 = config_.max_range * config_.max_range;
   std::unordered_set<std::int64_t> directions;
   const double inv_angle = config_.ray_cast && config_.ray_angle > 0.0 ? 1.0 / config_.ray_angle : 0.0;
+  const bool columns = config_.columns;
   for (const Eigen::Vector3f& p : points) {
     if (!p.allFinite()) continue;
-    const Eigen::Vector3d d = p.cast<double>() - origin;
+    Eigen::Vector3d d = p.cast<double>() - origin;
+    if (columns) d.z() = 0.0;
     if (d.squaredNorm() > max2) continue;
     bool ray = true;
     if (inv_angle > 0.0 && d.squaredNorm() > 1e-6) {
@@ -143,7 +145,7 @@ void LocalMap::insert(const std::vector<Eigen::Vector3f>& points, const Eigen::V
       const auto iz = static_cast<std::int64_t>(std::floor(u.z())) & 0xFFFF;
       ray = directions.insert((ix << 32) | (iy << 16) | iz).second;
     }
-    const octomap::point3d q = im.local(p.x(), p.y(), p.z());
+    const octomap::point3d q = im.local(p.x(), p.y(), columns ? 0.0 : p.z());
     octomap::OcTreeKey key;
     if (!impl_->tree.coordToKeyChecked(q, key)) continue;
     if (ray) {
@@ -166,7 +168,7 @@ void LocalMap::insert(const std::vector<Eigen::Vector3f>& points, const Eigen::V
       m.next = (m.next + 1) % cap;
     }
   }
-  const octomap::point3d o = im.local(origin.x(), origin.y(), origin.z());
+  const octomap::point3d o = im.local(origin.x(), origin.y(), columns ? 0.0 : origin.z());
   if (config_.ray_cast) {
     // discretize = true: one ray per end voxel, not per point (many points of
     // a dense scan share a voxel).
@@ -186,10 +188,20 @@ void LocalMap::clear_along(const std::vector<Eigen::Vector3f>& points, const Eig
   if (!config_.ray_cast || !origin.allFinite() || !(range > 0.0) || !impl_->anchored) return;
   octomap::Pointcloud cloud;
   cloud.reserve(points.size());
+  const bool columns = config_.columns;
+  // 2.5D: the rays are horizontal, one per ray_angle of azimuth (the
+  // elevations of a 3D scan would cast the same ray many times).
+  std::unordered_set<std::int64_t> azimuths;
+  const double inv_angle = columns && config_.ray_angle > 0.0 ? 1.0 / config_.ray_angle : 0.0;
   for (const Eigen::Vector3f& p : points) {
-    if (p.allFinite()) cloud.push_back(impl_->local(p.x(), p.y(), p.z()));
+    if (!p.allFinite()) continue;
+    if (inv_angle > 0.0) {
+      const double a = std::atan2(p.y() - origin.y(), p.x() - origin.x());
+      if (!azimuths.insert(static_cast<std::int64_t>(std::floor(a * inv_angle))).second) continue;
+    }
+    cloud.push_back(impl_->local(p.x(), p.y(), columns ? 0.0 : p.z()));
   }
-  const octomap::point3d o = impl_->local(origin.x(), origin.y(), origin.z());
+  const octomap::point3d o = impl_->local(origin.x(), origin.y(), columns ? 0.0 : origin.z());
   // With maxrange, OctoMap casts rays longer than it as free space only, up to
   // maxrange: no endpoint is marked occupied. Shorter rays would mark their end
   // occupied, so pull every point out beyond the range first.

@@ -1,7 +1,7 @@
 // RANSAC ground plane (PCL), robust to slope: the plane's normal may tilt up
 // to max_slope_deg from the base z axis.
 #include <cmath>
-#include <unordered_map>
+#include <unordered_set>
 
 #include <pcl/ModelCoefficients.h>
 #include <pcl/point_types.h>
@@ -15,17 +15,25 @@ namespace edgetrack::perception {
 namespace {
 
 // One point per voxel (the first one seen): RANSAC cost without the density
-// of the near field.
-pcl::PointCloud<pcl::PointXYZ>::Ptr downsample(const std::vector<Eigen::Vector3f>& points, double voxel) {
+// of the near field; then at most max_points of them, evenly strided (a
+// VLP-16's ground rings thin to several thousand voxels, and the plane's
+// inlier count needs far fewer). Deterministic.
+pcl::PointCloud<pcl::PointXYZ>::Ptr downsample(const std::vector<Eigen::Vector3f>& points, double voxel,
+                                               int max_points) {
   auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  std::unordered_map<std::int64_t, bool> seen;
+  std::unordered_set<std::int64_t> seen;  // insert() looks up before allocating: no node per duplicate
   seen.reserve(points.size());
   const double inv = 1.0 / voxel;
   for (const auto& p : points) {
     const auto ix = static_cast<std::int64_t>(std::floor(p.x() * inv)) & 0x1FFFFF;
     const auto iy = static_cast<std::int64_t>(std::floor(p.y() * inv)) & 0x1FFFFF;
     const auto iz = static_cast<std::int64_t>(std::floor(p.z() * inv)) & 0x1FFFFF;
-    if (seen.emplace((ix << 42) | (iy << 21) | iz, true).second) cloud->push_back({p.x(), p.y(), p.z()});
+    if (seen.insert((ix << 42) | (iy << 21) | iz).second) cloud->push_back({p.x(), p.y(), p.z()});
+  }
+  if (max_points > 0 && cloud->size() > static_cast<std::size_t>(max_points)) {
+    const double stride = static_cast<double>(cloud->size()) / max_points;
+    for (int k = 0; k < max_points; ++k) (*cloud)[static_cast<std::size_t>(k)] = (*cloud)[static_cast<std::size_t>(k * stride)];
+    cloud->resize(static_cast<std::size_t>(max_points));
   }
   return cloud;
 }
@@ -34,7 +42,7 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr downsample(const std::vector<Eigen::Vector3f
 
 GroundResult remove_ground(const std::vector<Eigen::Vector3f>& points, const GroundConfig& config) {
   GroundResult out;
-  const auto cloud = downsample(points, config.voxel);
+  const auto cloud = downsample(points, config.voxel, config.max_points);
   if (cloud->size() >= 20) {
     pcl::SACSegmentation<pcl::PointXYZ> seg;  // seeded (12345): deterministic
     seg.setOptimizeCoefficients(true);

@@ -160,7 +160,10 @@ Method method_from_string(const std::string& name) {
 
 EdgeTracker::EdgeTracker(const TrackerConfig& config, const data::Pose3& sensor_in_base, bool sensor_3d)
     : config_(config), sensor_in_base_(sensor_in_base), sensor_3d_(sensor_3d) {
-  if (sensor_3d_) config_.map.resolution = config_.resolution_3d;
+  if (sensor_3d_) {
+    config_.map.resolution = config_.resolution_3d;
+    config_.map.columns = config_.columns_3d;
+  }
   map_ = fusion::LocalMap(config_.map);
 }
 

@@ -90,6 +90,10 @@ struct TrackerConfig {
   // third of the rays' cost), a VLP-16's need 0.10 m to keep trunks apart
   // from the canopy and weeds around them (measured on the suite: README).
   double resolution_3d = 0.10;
+  // 3D sensors: the height band goes into the map at column level (2.5D,
+  // fusion::LocalMapConfig::columns): one OctoMap update per occupied (x, y)
+  // column instead of per voxel (docs/perception.md: cost and accuracy).
+  bool columns_3d = true;
   double line_threshold = 0.1;  // m, RANSAC line baseline
   fusion::LocalMapConfig map = default_map();
   GroundConfig ground{};

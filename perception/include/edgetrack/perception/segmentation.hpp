@@ -17,6 +17,9 @@ struct GroundConfig {
   double max_slope_deg = 25.0;
   // Points are downsampled to this voxel before RANSAC (cost), m.
   double voxel = 0.15;
+  // ...and at most this many of them (evenly strided) go to RANSAC: its cost
+  // ~ iterations x points. 0: all.
+  int max_points = 0;
   // Kept: points between these heights above the plane, m. The default band
   // holds trunks and posts, and leaves out grass and weeds below and most of
   // the canopy above.
