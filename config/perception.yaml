@@ -7,6 +7,10 @@ accumulate: true         # false: scan by scan (forced when meta.yaml says odome
 roi_extra_width: 1.0     # m beyond |y_d| + selection.lateral_margin, both sides
 roi_radius: 25.0         # m, coarse bound of the map query
 clear_range: 8.0         # m: rays to points outside the ROI clear free space this far
+clear_angle_2d: 0.02     # rad between those rays, 2D sensors
+clear_angle_3d: 0.05     # rad, 3D sensors
+model_max_points: 300    # raw points a cluster's model is fitted on at most (2D sensors)
+model_max_points_3d: 150 # the same for 3D sensors
 max_pose_jump: 3.0       # m between consecutive poses; more resets the map
 resolution_3d: 0.10      # m: map.resolution for 3D sensors
 columns_3d: true         # 3D sensors: the height band goes into the map per (x, y) column (2.5D)
@@ -27,6 +31,7 @@ ground:                  # 3D only
   iterations: 100
   max_slope_deg: 25.0
   voxel: 0.15            # m, thinning before RANSAC
+  max_points: 2000       # of the thinned points (evenly strided) at most go to RANSAC; 0: all
   band_min: 0.25         # m above the plane: kept band (trunks)
   band_max: 1.1
 cluster:

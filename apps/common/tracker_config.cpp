@@ -24,7 +24,7 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
   }
   perception::TrackerConfig c;
   if (root.IsNull()) return c;
-  r.check_keys(root, "", {"method", "accumulate", "roi_radius", "roi_extra_width", "clear_range", "max_pose_jump", "resolution_3d", "columns_3d", "line_threshold", "map", "ground",
+  r.check_keys(root, "", {"method", "accumulate", "roi_radius", "roi_extra_width", "clear_range", "max_pose_jump", "resolution_3d", "columns_3d", "clear_angle_2d", "clear_angle_3d", "model_max_points", "model_max_points_3d", "line_threshold", "map", "ground",
                           "cluster", "model", "selection", "fit", "validity"});
   if (root["method"]) {
     try {
@@ -40,6 +40,14 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
   r.number(root, "", "resolution_3d", c.resolution_3d);
   require(r, root, "resolution_3d", c.resolution_3d >= 0.01 && c.resolution_3d <= 1.0, "must be in [0.01, 1] m");
   r.boolean(root, "", "columns_3d", c.columns_3d);
+  r.number(root, "", "clear_angle_2d", c.clear_angle_2d);
+  require(r, root, "clear_angle_2d", c.clear_angle_2d >= 0.001 && c.clear_angle_2d <= 0.5, "must be in [0.001, 0.5] rad");
+  r.number(root, "", "clear_angle_3d", c.clear_angle_3d);
+  require(r, root, "clear_angle_3d", c.clear_angle_3d >= 0.001 && c.clear_angle_3d <= 0.5, "must be in [0.001, 0.5] rad");
+  r.integer(root, "", "model_max_points", c.model_max_points);
+  require(r, root, "model_max_points", c.model_max_points >= 10, "must be >= 10");
+  r.integer(root, "", "model_max_points_3d", c.model_max_points_3d);
+  require(r, root, "model_max_points_3d", c.model_max_points_3d >= 10, "must be >= 10");
   r.number(root, "", "max_pose_jump", c.max_pose_jump);
   r.number(root, "", "line_threshold", c.line_threshold);
   if (const YAML::Node m = root["map"]) {

@@ -62,12 +62,9 @@ void thin_directions(std::vector<Eigen::Vector3f>& pts, const Eigen::Vector3f& o
   pts.resize(kept);
 }
 
-// rad between the free-space rays cast to points outside the ROI (2D: 0.16 m
-// apart at the 8 m clearing range, 3D: 0.4 m; a voxel missed by one scan's
-// rays is crossed by a later scan's). In 3D these rays cost more than all
-// the rest of the map update.
-constexpr double kClearAngle2d = 0.02;
-constexpr double kClearAngle3d = 0.05;
+// The free-space rays cast to points outside the ROI are thinned to one per
+// TrackerConfig::clear_angle_2d / clear_angle_3d (a voxel missed by one
+// scan's rays is crossed by a later scan's).
 
 double ms_since(Clock::time_point& t) {
   const auto now = Clock::now();
@@ -81,7 +78,6 @@ bool finite(const data::Pose3& p) {
          std::isfinite(p.pitch) && std::isfinite(p.yaw);
 }
 
-constexpr std::size_t kMaxModelPoints = 300;
 
 // Robot-frame coordinates (x forward, y left) of an odom point.
 Eigen::Vector2d to_robot(const Eigen::Vector2d& p, const data::Pose2& robot) {
@@ -431,7 +427,7 @@ EdgeEstimate EdgeTracker::process(const ScanInput& in) {
   }
   pts.resize(kept);
   out.times.ground = ms_since(clock);
-  thin_directions(outside, o_bs, sensor_3d_ ? kClearAngle3d : kClearAngle2d);
+  thin_directions(outside, o_bs, sensor_3d_ ? config_.clear_angle_3d : config_.clear_angle_2d);
   const Eigen::Matrix3f r_ob = t_ob.linear().cast<float>();
   const Eigen::Vector3f o_ob = t_ob.translation().cast<float>();
   for (auto& p : pts) p = r_ob * p + o_ob;
@@ -492,12 +488,14 @@ EdgeEstimate EdgeTracker::process(const ScanInput& in) {
       cluster_pts.insert(cluster_pts.end(), m.begin(), m.end());
     }
     // RANSAC cost grows with the points; a few hundred describe a trunk.
-    if (cluster_pts.size() > kMaxModelPoints) {
-      const double stride = static_cast<double>(cluster_pts.size()) / kMaxModelPoints;
-      for (std::size_t k = 0; k < kMaxModelPoints; ++k) {
+    const auto max_model =
+        static_cast<std::size_t>(std::max(3, sensor_3d_ ? config_.model_max_points_3d : config_.model_max_points));
+    if (cluster_pts.size() > max_model) {
+      const double stride = static_cast<double>(cluster_pts.size()) / static_cast<double>(max_model);
+      for (std::size_t k = 0; k < max_model; ++k) {
         cluster_pts[k] = cluster_pts[static_cast<std::size_t>(static_cast<double>(k) * stride)];
       }
-      cluster_pts.resize(kMaxModelPoints);
+      cluster_pts.resize(max_model);
     }
     // Segments across the travel direction are the selection's business
     // (a corner may continue the structure, a branch may not).

@@ -84,6 +84,17 @@ struct TrackerConfig {
   // Rays to points outside the ROI still clear free space up to this range
   // (m): stale hits between the trunks of the followed row disappear.
   double clear_range = 8.0;
+  // rad between those clearing rays (one per direction cell from the
+  // sensor): 2D 0.16 m apart at 8 m, 3D 0.4 m. Cost ~ 1 / angle.
+  double clear_angle_2d = 0.02;
+  double clear_angle_3d = 0.05;
+  // Raw points a cluster's model is fitted on at most (evenly strided): the
+  // RANSAC circle's cost ~ points; a few hundred describe a trunk.
+  int model_max_points = 300;
+  // The same for a 3D sensor: a column holds raw points of every height of
+  // the band, and long thick clusters (low canopy) pay for the corner split's
+  // sequential RANSAC lines ~ points (150: 3D models 36 -> ~20 M instructions).
+  int model_max_points_3d = 150;
   double max_pose_jump = 3.0;   // m between consecutive poses: above, the map is reset
   // m, the map's voxel edge for 3D sensors (map.resolution is for 2D ones):
   // a 2D scan's trunks come out best at 0.15 m (fewer, fuller voxels, and a

@@ -18,8 +18,9 @@ struct GroundConfig {
   // Points are downsampled to this voxel before RANSAC (cost), m.
   double voxel = 0.15;
   // ...and at most this many of them (evenly strided) go to RANSAC: its cost
-  // ~ iterations x points. 0: all.
-  int max_points = 0;
+  // ~ iterations x points (a VLP-16 scan thins to ~10 k voxels: ground
+  // 22 -> ~8 M instructions). 0: all.
+  int max_points = 2000;
   // Kept: points between these heights above the plane, m. The default band
   // holds trunks and posts, and leaves out grass and weeds below and most of
   // the canopy above.
