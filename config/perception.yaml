@@ -7,7 +7,7 @@ accumulate: true         # false: scan by scan (forced when meta.yaml says odome
 roi_extra_width: 1.0     # m beyond |y_d| + selection.lateral_margin, both sides
 roi_radius: 25.0         # m, coarse bound of the map query
 clear_range: 8.0         # m: rays to points outside the ROI clear free space this far
-clear_angle_2d: 0.02     # rad between those rays, 2D sensors
+clear_angle_2d: 0.04     # rad between those rays, 2D sensors
 clear_angle_3d: 0.05     # rad, 3D sensors
 model_max_points: 300    # raw points a cluster's model is fitted on at most (2D sensors)
 model_max_points_3d: 150 # the same for 3D sensors

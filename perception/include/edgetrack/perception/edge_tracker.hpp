@@ -85,8 +85,9 @@ struct TrackerConfig {
   // (m): stale hits between the trunks of the followed row disappear.
   double clear_range = 8.0;
   // rad between those clearing rays (one per direction cell from the
-  // sensor): 2D 0.16 m apart at 8 m, 3D 0.4 m. Cost ~ 1 / angle.
-  double clear_angle_2d = 0.02;
+  // sensor): 2D 0.32 m apart at 8 m (0.02: 2D clearing cost x 2, suite
+  // within 0.1 cm), 3D 0.4 m. Cost ~ 1 / angle.
+  double clear_angle_2d = 0.04;
   double clear_angle_3d = 0.05;
   // Raw points a cluster's model is fitted on at most (evenly strided): the
   // RANSAC circle's cost ~ points; a few hundred describe a trunk.
