@@ -89,9 +89,17 @@ void tuned(benchmark::State& state, bool is_3d) {
 
 // The naive path the issue measures: no region of interest, a ray to every
 // point, clustering on every raw point kept by the map (models and the fit
-// are cheap either way and left out, which flatters the naive figure).
-void naive(benchmark::State& state, bool is_3d) {
+// are cheap either way and left out, which flatters the naive figure). It
+// keeps its first definition: PCL's default search (the FLANN kd-tree) for
+// the clustering and the ground RANSAC on every thinned point; with the
+// tuned pipeline's grid search it would be several times cheaper
+// (BM_NaiveGrid_*, reported beside it).
+void naive(benchmark::State& state, bool is_3d, bool kd_tree = true) {
   const Recording& r = recording(is_3d);
+  perception::GroundConfig ground;
+  ground.max_points = 0;
+  perception::ClusterConfig clusters;
+  clusters.kd_tree = kd_tree;
   fusion::LocalMapConfig mc;
   mc.ray_angle = 0.0;
   std::unique_ptr<fusion::LocalMap> map;
@@ -103,7 +111,7 @@ void naive(benchmark::State& state, bool is_3d) {
     std::vector<Eigen::Vector3f> base;
     base.reserve(f.points.size());
     for (const auto& p : f.points) base.push_back((t_bs * p.cast<double>()).cast<float>());
-    if (is_3d) base = perception::remove_ground(base).kept;
+    if (is_3d) base = perception::remove_ground(base, ground).kept;
     for (auto& p : base) p = (t_ob * p.cast<double>()).cast<float>();
     const Eigen::Vector3d origin = t_ob * t_bs.translation();
     map->insert(base, origin);
@@ -112,7 +120,7 @@ void naive(benchmark::State& state, bool is_3d) {
     std::vector<Eigen::Vector2d> xy;
     xy.reserve(raw.size());
     for (const auto& p : raw) xy.emplace_back(p.x(), p.y());
-    return perception::euclidean_clusters(xy).size();
+    return perception::euclidean_clusters(xy, clusters).size();
   };
   for (auto _ : state) {
     if (i >= r.frames.size()) {
@@ -163,6 +171,8 @@ void BM_Tuned_2D(benchmark::State& s) { tuned(s, false); }
 void BM_Naive_2D(benchmark::State& s) { naive(s, false); }
 void BM_Tuned_3D(benchmark::State& s) { tuned(s, true); }
 void BM_Naive_3D(benchmark::State& s) { naive(s, true); }
+void BM_NaiveGrid_2D(benchmark::State& s) { naive(s, false, false); }
+void BM_NaiveGrid_3D(benchmark::State& s) { naive(s, true, false); }
 void BM_Ground_3D(benchmark::State& s) { ground(s); }
 void BM_Cluster_2D(benchmark::State& s) { cluster(s, false); }
 void BM_Cluster_3D(benchmark::State& s) { cluster(s, true); }
@@ -188,6 +198,8 @@ BENCHMARK(BM_Naive_2D)->EDGETRACK_STATS;
 BENCHMARK(BM_Cluster_2D)->EDGETRACK_STATS;
 BENCHMARK(BM_Tuned_3D)->EDGETRACK_STATS;
 BENCHMARK(BM_Naive_3D)->EDGETRACK_STATS->Iterations(10);
+BENCHMARK(BM_NaiveGrid_2D)->EDGETRACK_STATS;
+BENCHMARK(BM_NaiveGrid_3D)->EDGETRACK_STATS->Iterations(10);
 BENCHMARK(BM_Ground_3D)->EDGETRACK_STATS;
 BENCHMARK(BM_Cluster_3D)->EDGETRACK_STATS;
 

@@ -41,6 +41,7 @@ cluster:
   max_points: 100000
   post_min_support: 0    # raw points that keep a cluster of < min_points columns (posts, legs); 0: never
   post_max_extent: 0.15  # m, such a cluster's largest extent
+  kd_tree: false         # true: PCL's FLANN kd-tree instead of the grid search (same clusters, slower)
 model:
   trunk_max_extent: 1.0  # m: longer (and thin) clusters are segments
   segment_max_thickness_ratio: 0.2

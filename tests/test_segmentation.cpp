@@ -107,6 +107,10 @@ TEST(Clusters, AreTheComponentsOfTheToleranceGraph) {
   std::sort(got.begin(), got.end());
   EXPECT_GT(expected.size(), 5u);  // the scatter is neither one blob nor dust
   EXPECT_EQ(got, expected);
+  c.kd_tree = true;  // PCL's kd-tree: the same clusters
+  auto kd = ep::euclidean_clusters(pts, c);
+  std::sort(kd.begin(), kd.end());
+  EXPECT_EQ(kd, expected);
 }
 
 // The models reuse RANSAC results for an input seen before: the same input

@@ -81,9 +81,10 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
     require(r, g, "ground.band_max", c.ground.band_max > c.ground.band_min, "must be above band_min");
   }
   if (const YAML::Node k = root["cluster"]) {
-    r.check_keys(k, "cluster", {"tolerance", "cell", "min_points", "max_points", "post_min_support", "post_max_extent"});
+    r.check_keys(k, "cluster", {"tolerance", "cell", "min_points", "max_points", "post_min_support", "post_max_extent", "kd_tree"});
     r.number(k, "cluster", "tolerance", c.cluster.tolerance);
     r.number(k, "cluster", "cell", c.cluster.cell);
+    r.boolean(k, "cluster", "kd_tree", c.cluster.kd_tree);
     r.integer(k, "cluster", "min_points", c.cluster.min_points);
     r.integer(k, "cluster", "max_points", c.cluster.max_points);
     r.integer(k, "cluster", "post_min_support", c.cluster.post_min_support);

@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include <pcl/point_types.h>
+#include <pcl/search/kdtree.h>
 #include <pcl/search/search.h>
 #include <pcl/segmentation/extract_clusters.h>
 
@@ -109,7 +110,12 @@ std::vector<std::vector<int>> euclidean_clusters(const std::vector<Eigen::Vector
   for (const auto& p : points) {
     cloud->push_back({static_cast<float>(p.x()), static_cast<float>(p.y()), 0.0f});
   }
-  auto tree = pcl::make_shared<GridSearch>(config.tolerance > 0.0 ? config.tolerance : 1.0);
+  pcl::search::Search<pcl::PointXYZ>::Ptr tree;
+  if (config.kd_tree) {
+    tree = pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
+  } else {
+    tree = pcl::make_shared<GridSearch>(config.tolerance > 0.0 ? config.tolerance : 1.0);
+  }
   pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
   ec.setClusterTolerance(config.tolerance);
   const bool posts = support && support->size() == points.size() && config.post_min_support > 0;

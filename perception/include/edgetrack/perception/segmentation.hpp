@@ -57,6 +57,10 @@ struct ClusterConfig {
   // 2.11 -> 2.35 cm; config/perception-indoor.yaml sets 8).
   int post_min_support = 0;
   double post_max_extent = 0.15;  // m
+  // PCL's FLANN kd-tree as the search structure instead of the grid: the
+  // same clusters, several times the cost (the naive baseline of
+  // bench_perception keeps it).
+  bool kd_tree = false;
 };
 
 // 2D Euclidean clusters (PCL, kd-tree). Returns indices into `points`.
