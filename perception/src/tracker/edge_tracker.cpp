@@ -78,7 +78,6 @@ bool finite(const data::Pose3& p) {
          std::isfinite(p.pitch) && std::isfinite(p.yaw);
 }
 
-
 // Robot-frame coordinates (x forward, y left) of an odom point.
 Eigen::Vector2d to_robot(const Eigen::Vector2d& p, const data::Pose2& robot) {
   const double c = std::cos(robot.yaw), s = std::sin(robot.yaw);

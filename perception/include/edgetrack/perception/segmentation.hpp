@@ -19,7 +19,7 @@ struct GroundConfig {
   double voxel = 0.15;
   // ...and at most this many of them (evenly strided) go to RANSAC: its cost
   // ~ iterations x points (a VLP-16 scan thins to ~10 k voxels: ground
-  // 22 -> ~8 M instructions). 0: all.
+  // 22 -> 10 M instructions per scan). 0: all.
   int max_points = 2000;
   // Kept: points between these heights above the plane, m. The default band
   // holds trunks and posts, and leaves out grass and weeds below and most of
@@ -63,7 +63,7 @@ struct ClusterConfig {
   bool kd_tree = false;
 };
 
-// 2D Euclidean clusters (PCL, kd-tree). Returns indices into `points`.
+// 2D Euclidean clusters (PCL, over a grid search; kd_tree: FLANN). Returns indices into `points`.
 // `support`: raw points behind each point (for the post rule), optional.
 std::vector<std::vector<int>> euclidean_clusters(const std::vector<Eigen::Vector2d>& points,
                                                  const ClusterConfig& config = {},
