@@ -17,6 +17,10 @@ struct GroundConfig {
   double max_slope_deg = 25.0;
   // Points are downsampled to this voxel before RANSAC (cost), m.
   double voxel = 0.15;
+  // ...and at most this many of them (evenly strided) go to RANSAC: its cost
+  // ~ iterations x points (a VLP-16 scan thins to ~10 k voxels: ground
+  // 22 -> 10 M instructions per scan). 0: all.
+  int max_points = 2000;
   // Kept: points between these heights above the plane, m. The default band
   // holds trunks and posts, and leaves out grass and weeds below and most of
   // the canopy above.
@@ -53,9 +57,13 @@ struct ClusterConfig {
   // 2.11 -> 2.35 cm; config/perception-indoor.yaml sets 8).
   int post_min_support = 0;
   double post_max_extent = 0.15;  // m
+  // PCL's FLANN kd-tree as the search structure instead of the grid: the
+  // same clusters, several times the cost (the naive baseline of
+  // bench_perception keeps it).
+  bool kd_tree = false;
 };
 
-// 2D Euclidean clusters (PCL, kd-tree). Returns indices into `points`.
+// 2D Euclidean clusters (PCL, over a grid search; kd_tree: FLANN). Returns indices into `points`.
 // `support`: raw points behind each point (for the post rule), optional.
 std::vector<std::vector<int>> euclidean_clusters(const std::vector<Eigen::Vector2d>& points,
                                                  const ClusterConfig& config = {},
