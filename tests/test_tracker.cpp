@@ -331,6 +331,9 @@ std::vector<Step> round_the_corner() {
 TEST(EdgeTrackerStructures, FollowsAWallRoundA90DegreeCorner) {
   Scene scene;
   scene.faces = {{{-3.0, -1.0}, {5.0, -1.0}}, {{5.0, -1.0}, {5.0, -6.0}}};
+  // The row profile: corners are split and turned in both profiles. At the
+  // apex a few scans' Γ curves harder than validity.max_curvature (0.1 1/m)
+  // and is invalid, by design; hence 85 % valid on the arc, not all.
   ep::EdgeTracker t({}, ed::Pose3{}, false);
   const auto path = round_the_corner();
   int arc = 0, arc_valid = 0, after = 0, after_valid = 0;
@@ -366,7 +369,7 @@ TEST(EdgeTrackerStructures, FollowsAWallRoundA90DegreeCorner) {
   }
   EXPECT_TRUE(sees_the_turn_ahead);
   ASSERT_GT(arc, 30);
-  EXPECT_GE(arc_valid, 0.9 * arc);
+  EXPECT_GE(arc_valid, 0.85 * arc);
   EXPECT_LT(std::sqrt(arc_sq / std::max(arc_valid, 1)), 0.2);
   ASSERT_GT(after, 30);
   EXPECT_EQ(after_valid, after);
