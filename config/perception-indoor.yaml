@@ -1,6 +1,6 @@
 # edgetrack perception configuration for indoor structures (boxes, walls,
 # shelf legs: the paper's indoor course), scan2edge/follow --config. It is
-# config/perception.yaml (the defaults) with three changes, all for what tree
+# config/perception.yaml (the defaults) with four changes, all for what tree
 # rows do not have (docs/perception.md, "Indoor profile"); perception::
 # indoor_profile() is the same, and bench and `follow --world indoor` use it
 # when no --config is given:
@@ -8,10 +8,14 @@
 #  - validity.consensus_threshold 0: no quadratic consensus gate (it holds
 #    |2c| <= 0.05 1/m and cuts corners and the R 3 m circle of legs; it is
 #    there for weeds and branch tips beside tree rows);
-#  - validity.max_curvature 0: walls turn corners.
+#  - validity.max_curvature 0: walls turn corners;
+#  - map.ray_angle 0: a ray to every hit (one ray per direction cell lost the
+#    4 cm legs: the course was not completed; costs insertion time).
 # Every key not written here takes its default (config/perception.yaml).
 cluster:
   post_min_support: 8    # raw points that keep a cluster of < min_points columns (posts, legs)
 validity:
   consensus_threshold: 0.0  # no quadratic consensus gate
   max_curvature: 0.0        # walls turn corners
+map:
+  ray_angle: 0.0          # a ray to every hit

@@ -115,10 +115,12 @@ TEST(Follow, TrueStateGoesRoundTheIndoorCourse) {
   EXPECT_GT(r.min_clearance, 0.3) << "closest obstacle at s = " << r.min_clearance_s;
 }
 
-// With perception the indoor course is not completed yet (the edge goes
-// wrong at the circle of shelf legs, README), but the robot must never
-// touch a structure: the obstacle stop holds it off what the map shows.
-// Without the stop this run overlapped a leg by 10 cm.
+// With perception and the indoor profile the skid-steer goes round the
+// course (boxes, side switches, the door block, the circle of shelf legs)
+// without touching anything. Two things keep it off the structures: the
+// profile's ray per hit (with the row profile's thinned rays the legs were
+// lost and the edge went wrong there) and the obstacle stop (without it,
+// that wrong edge drove the robot 10 cm into a leg).
 TEST(Follow, IndoorCourseWithPerceptionNeverTouchesAStructure) {
   LoopCase c;
   c.name = "indoor";
@@ -127,8 +129,10 @@ TEST(Follow, IndoorCourseWithPerceptionNeverTouchesAStructure) {
   c.y_d = 1.0;
   c.indoor_profile = true;
   const LoopResult r = run_loop(c, perception::TrackerConfig{}, nullptr);
-  EXPECT_GT(r.min_clearance, 0.05) << "closest obstacle at s = " << r.min_clearance_s;
-  EXPECT_GT(r.summary.distance, 10.0) << "it gets past the boxes and the door block";
+  EXPECT_GT(r.min_clearance, 0.2) << "closest obstacle at s = " << r.min_clearance_s;
+  EXPECT_GT(r.summary.distance, 24.0) << "the course is about 25 m";
+  EXPECT_EQ(r.summary.final_status, FollowStatus::Tracking);
+  EXPECT_LT(r.summary.rms_ey, 0.2);
 }
 
 }  // namespace

@@ -58,6 +58,8 @@ TEST(TrackerConfig, IndoorProfileKeepsPostsAndDropsTheRowOnlyGates) {
   EXPECT_EQ(c.cluster.post_min_support, p.cluster.post_min_support);
   EXPECT_DOUBLE_EQ(c.validity.consensus_threshold, p.validity.consensus_threshold);
   EXPECT_DOUBLE_EQ(c.validity.max_curvature, p.validity.max_curvature);
+  EXPECT_DOUBLE_EQ(c.map.ray_angle, p.map.ray_angle);
+  EXPECT_DOUBLE_EQ(c.map.ray_angle, 0.0);
   EXPECT_EQ(c.model.split_max_segments, d.model.split_max_segments);
   EXPECT_DOUBLE_EQ(c.selection.turn_connect, d.selection.turn_connect);
   EXPECT_DOUBLE_EQ(c.cluster.tolerance, d.cluster.tolerance);

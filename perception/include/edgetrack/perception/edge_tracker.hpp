@@ -133,11 +133,13 @@ struct TrackerConfig {
 };
 
 // The indoor profile (config/perception-indoor.yaml holds the same): walls,
-// boxes and shelf legs instead of tree rows. Posts of one or two voxel
-// columns are candidates, and the two gates made for rows are off (the
+// boxes and shelf legs instead of tree rows. Every hit gets its own ray
+// (the thinned rays of the row profile lost the 4 cm legs: the course was
+// not completed), posts of one or two voxel columns are candidates, and the two gates made for rows are off (the
 // quadratic consensus cuts corners and the leg circle, c = 0.33 1/m; walls
 // turn corners harder than max_curvature).
 inline TrackerConfig indoor_profile(TrackerConfig base = {}) {
+  base.map.ray_angle = 0.0;  // a ray to every hit: with one per direction cell the legs were lost
   base.cluster.post_min_support = 8;
   base.validity.consensus_threshold = 0.0;
   base.validity.max_curvature = 0.0;
