@@ -7,32 +7,14 @@
 // Expected: scans with finite points, or an ImportError. Anything else (a
 // crash, a sanitizer report, another exception type) is a bug.
 // Seeds: small bags written by fuzz/seed_bag.cpp (uncompressed, bz2, lz4).
-#include <unistd.h>
-
 #include <cstdint>
-#include <filesystem>
-#include <fstream>
 #include <string>
 
 #include "edgetrack/import/sources.hpp"
 #include "fuzz_bytes.hpp"
+#include "fuzz_file.hpp"
 
 namespace {
-
-struct TempFile {
-  std::string path = (std::filesystem::temp_directory_path() /
-                      ("edgetrack-fuzz-bag-" + std::to_string(::getpid()) + ".bag"))
-                         .string();
-  ~TempFile() {
-    std::error_code ec;
-    std::filesystem::remove(path, ec);
-  }
-};
-
-const std::string& temp_path() {
-  static const TempFile file;
-  return file.path;
-}
 
 // Checks every scan as it streams by (the sink the importer writes from).
 class CheckingSink : public edgetrack::importer::ScanSink {
@@ -48,12 +30,8 @@ class CheckingSink : public edgetrack::importer::ScanSink {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string& path = temp_path();
-  {
-    std::ofstream os(path, std::ios::binary | std::ios::trunc);
-    os.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
-    if (!os) edgetrack::fuzz::fail("cannot write the temporary bag file");
-  }
+  static const edgetrack::fuzz::TempFile file("bag");
+  const std::string& path = file.write(data, size);
   try {
     CheckingSink sink;
     edgetrack::importer::read_bag(path, edgetrack::importer::ImportOptions{}, sink);

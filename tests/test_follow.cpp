@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <ostream>
+#include <string>
 
 #include "common/bench_suite.hpp"
 #include "common/follow_loop.hpp"
@@ -98,15 +99,21 @@ TEST(Follow, RejectsAYdWhoseSignDisagreesWithTheWorld) {
   }
 }
 
+// The bench's indoor course: the skid-steer 1 m from the structures.
+LoopCase indoor_skid(const std::string& name) {
+  LoopCase c;
+  c.name = name;
+  c.world = "indoor";
+  c.kind = control::RobotKind::SkidSteer;
+  c.y_d = 1.0;
+  return c;
+}
+
 // --true-state: the controller alone on the indoor course (side switches,
 // the door block's rounded corner, the circle of shelf legs) must go round
 // it without touching anything, whatever perception sees.
 TEST(Follow, TrueStateGoesRoundTheIndoorCourse) {
-  LoopCase c;
-  c.name = "indoor-truestate";
-  c.world = "indoor";
-  c.kind = control::RobotKind::SkidSteer;
-  c.y_d = 1.0;
+  LoopCase c = indoor_skid("indoor-truestate");
   c.true_state = true;
   const LoopResult r = run_loop(c, perception::TrackerConfig{}, nullptr);
   EXPECT_EQ(r.summary.final_status, FollowStatus::Tracking);
@@ -122,11 +129,7 @@ TEST(Follow, TrueStateGoesRoundTheIndoorCourse) {
 // lost and the edge went wrong there) and the obstacle stop (without it,
 // that wrong edge drove the robot 10 cm into a leg).
 TEST(Follow, IndoorCourseWithPerceptionNeverTouchesAStructure) {
-  LoopCase c;
-  c.name = "indoor";
-  c.world = "indoor";
-  c.kind = control::RobotKind::SkidSteer;
-  c.y_d = 1.0;
+  LoopCase c = indoor_skid("indoor");
   c.indoor_profile = true;
   const LoopResult r = run_loop(c, perception::TrackerConfig{}, nullptr);
   EXPECT_GT(r.min_clearance, 0.2) << "closest obstacle at s = " << r.min_clearance_s;
