@@ -12,7 +12,8 @@ add_library(edgetrack_app_common STATIC
   common/replay.cpp
   common/clearance.cpp
   common/bench_suite.cpp
-  common/bench_report.cpp)
+  common/bench_report.cpp
+  common/controller_slot.cpp)
 target_include_directories(edgetrack_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(edgetrack_app_common
   PUBLIC edgetrack::data edgetrack::perception edgetrack::dataset
@@ -28,7 +29,8 @@ add_executable(edgetrack
   cmd_scan2edge.cpp
   cmd_follow.cpp
   cmd_replay.cpp
-  cmd_bench.cpp)
+  cmd_bench.cpp
+  run_options.cpp)
 target_link_libraries(edgetrack PRIVATE edgetrack_app_common CLI11::CLI11 spdlog::spdlog pcl_common)
 target_include_directories(edgetrack SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(edgetrack PRIVATE edgetrack::world edgetrack::dataset opencv_core opencv_imgproc opencv_videoio opencv_highgui opencv_imgcodecs)

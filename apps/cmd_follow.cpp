@@ -10,6 +10,7 @@
 #include <spdlog/spdlog.h>
 
 #include "commands.hpp"
+#include "run_options.hpp"
 #include "common/edge_view.hpp"
 #include "common/follow_loop.hpp"
 #include "common/paper_plots.hpp"
@@ -23,23 +24,16 @@ namespace {
 
 using control::rad2deg;
 
-struct FollowOptions {
+struct FollowOptions : RunOptions {
   std::string world = "rows-arc";
-  std::string robot = "4ws";
   std::optional<std::string> sensor;
   double speed = 1.0;  // m/s
   std::optional<double> y_d;
   unsigned seed = 1;
-  std::string config;        // perception YAML
-  std::string robot_config;  // robot YAML
   std::optional<double> length;
   double coast_distance = 1.5;
   bool obstacle_stop = false;
-  bool no_window = false;
-  bool no_video = false;
   bool true_state = false;
-  int snapshot_every = 0;  // also write every K-th view frame as PNG
-  std::string out;
 };
 
 // ---- log.csv ---------------------------------------------------------------
@@ -121,12 +115,11 @@ void write_plots(const std::string& dir, const std::vector<FollowStep>& log, con
 // ---- run -------------------------------------------------------------------
 
 FollowConfig make_config(const FollowOptions& o) {
-  const control::RobotKind kind = robot_kind_from_string(o.robot);
   FollowConfig cfg;
   std::optional<data::SensorKind> sensor;
   if (o.sensor) sensor = data::sensor_kind_from_string(*o.sensor);
   cfg.scenario = data::make_scenario(o.world, o.seed, sensor, o.length);
-  cfg.robot = o.robot_config.empty() ? data::robot_preset(kind) : load_robot_config(o.robot_config, kind);
+  cfg.robot = robot_model(o);
   // The closed-loop results are at 1 m/s for every robot (the skid
   // preset's own v_desired is 0.5 m/s); --speed overrides the robot file too.
   if (!(o.speed > 0.0)) throw ConfigError("--speed must be > 0");
@@ -164,14 +157,7 @@ void run(const FollowOptions& o) {
                control::to_string(kind), loop->y_d(), cfg.robot.controller.v_desired, o.seed);
   if (cfg.true_state) spdlog::info("follow: --true-state: the controller is fed the TRUE Frenet state");
 
-  ViewOutputConfig vc;
-  vc.video_path = o.no_video ? "" : o.out + "/run.mp4";
-  vc.window = !o.no_window && display_available();
-  vc.window_title = "edgetrack follow";
-  vc.snapshot_dir = o.out + "/frames";
-  vc.snapshot_every = o.snapshot_every;
-  vc.fps = 1.0 / loop->scan_period();
-  ViewOutput view(vc);
+  ViewOutput view(view_output_config(o, "edgetrack follow", 1.0 / loop->scan_period()));
   const ViewSetup setup{cfg.scenario.sensor_pose, cfg.scenario.lidar.kind == data::SensorKind::Lidar3D, kind,
                         cfg.robot.controller.geometry};
   const std::vector<Eigen::Vector2d> true_edge = true_edge_polyline(loop->world());
@@ -221,9 +207,7 @@ void register_follow(CLI::App& app) {
       "DISPLAY is set), writes DIR/run.mp4, DIR/log.csv (status per step: tracking, coasting,\n"
       "row_end, lost, stopped) and the paper's plots (error_y.png, heading.png, theta2.png).");
   cmd->add_option("--world", o->world, "World (see `edgetrack generate --list`)")->capture_default_str();
-  cmd->add_option("--robot", o->robot, "Robot kind: skid | car | 4ws")
-      ->check(CLI::IsMember({"skid", "car", "4ws"}))
-      ->capture_default_str();
+  add_robot_options(*cmd, *o);
   cmd->add_option("--sensor", o->sensor, "2d | 3d (default: the world's)")->check(CLI::IsMember({"2d", "3d"}));
   cmd->add_option("--speed", o->speed, "Desired speed, m/s (replaces the robot file's v_desired)")
       ->capture_default_str();
@@ -231,9 +215,6 @@ void register_follow(CLI::App& app) {
                   "Desired offset y_d, m; its sign must match the world's side (> 0: structure on the right). "
                   "Default: the world's");
   cmd->add_option("--seed", o->seed, "Random seed (world, LiDAR noise, odometry)")->capture_default_str();
-  cmd->add_option("--config", o->config, "Perception YAML (see config/perception.yaml)")->check(CLI::ExistingFile);
-  cmd->add_option("--robot-config", o->robot_config, "Robot YAML (missing fields: the preset's values)")
-      ->check(CLI::ExistingFile);
   cmd->add_option("--length", o->length, "Row length after the lead-in, m (default: the world's, 40)");
   cmd->add_option("--coast-distance", o->coast_distance,
                   "m driven on the last valid edge after the estimate becomes invalid, then stop")
@@ -242,13 +223,10 @@ void register_follow(CLI::App& app) {
                 "Stop (status obstacle) when an occupied map point is inside the footprint or up to 0.3 m "
                 "ahead of it, whatever the edge says (always on for --world indoor; off in rows, where "
                 "branches reach into the alley)");
-  cmd->add_flag("--no-window", o->no_window, "Never open a window");
-  cmd->add_flag("--no-video", o->no_video, "Do not write run.mp4 (faster)");
   cmd->add_flag("--true-state", o->true_state,
                 "Feed the controller the true Frenet state (perception still runs and is logged): "
                 "tells control failures from perception failures");
-  cmd->add_option("--snapshot-every", o->snapshot_every, "Also write every K-th frame as DIR/frames/frame_NNNNNN.png");
-  cmd->add_option("--out", o->out, "Output directory")->required();
+  add_view_options(*cmd, *o);
   cmd->callback([o]() { run(*o); });
 }
 

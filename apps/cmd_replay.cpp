@@ -12,6 +12,7 @@
 #include <spdlog/spdlog.h>
 
 #include "commands.hpp"
+#include "run_options.hpp"
 #include "common/accuracy.hpp"
 #include "common/edge_view.hpp"
 #include "common/progress.hpp"
@@ -25,16 +26,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct ReplayOptions {
+struct ReplayOptions : RunOptions {
   std::string dataset;
-  std::string robot = "4ws";
-  std::string config;        // perception YAML
-  std::string robot_config;  // robot YAML
   std::optional<double> y_d;
-  std::string out;
-  bool no_window = false;
-  bool no_video = false;
-  int snapshot_every = 0;
 };
 
 // The public per-scan format first (stamp,valid,s,y,theta,curvature: the
@@ -93,7 +87,7 @@ void run(const ReplayOptions& o) {
   if (d.size() == 0) throw std::runtime_error(o.dataset + ": the dataset has no scans");
   const control::RobotKind kind = robot_kind_from_string(o.robot);
   ReplayConfig cfg;
-  cfg.robot = o.robot_config.empty() ? data::robot_preset(kind) : load_robot_config(o.robot_config, kind);
+  cfg.robot = robot_model(o);
   if (!o.config.empty()) cfg.tracker = load_tracker_config(o.config);
   cfg.y_d = o.y_d;
   const double period = median_period(d);
@@ -110,14 +104,7 @@ void run(const ReplayOptions& o) {
                control::to_string(d.meta.side), o.y_d ? std::copysign(std::abs(*o.y_d), d.meta.y_d) : d.meta.y_d,
                replayer->accumulates() ? "" : ", no odometry: scan by scan");
 
-  ViewOutputConfig vc;
-  vc.video_path = o.no_video ? "" : o.out + "/run.mp4";
-  vc.window = !o.no_window && display_available();
-  vc.window_title = "edgetrack replay";
-  vc.snapshot_dir = o.out + "/frames";
-  vc.snapshot_every = o.snapshot_every;
-  vc.fps = 1.0 / period;
-  ViewOutput view(vc);
+  ViewOutput view(view_output_config(o, "edgetrack replay", 1.0 / period));
   const ViewSetup setup{d.meta.sensor_pose, d.meta.sensor == data::SensorKind::Lidar3D, kind,
                         cfg.robot.controller.geometry};
 
@@ -164,19 +151,11 @@ void register_replay(CLI::App& app) {
       "v = 0 whenever the edge is invalid), tracker_status, t_total_ms. Works without ground\n"
       "truth and with `odometry: false` (then scan by scan).");
   cmd->add_option("dataset", o->dataset, "Dataset directory")->required()->check(CLI::ExistingDirectory);
-  cmd->add_option("--robot", o->robot, "Robot kind: skid | car | 4ws")
-      ->check(CLI::IsMember({"skid", "car", "4ws"}))
-      ->capture_default_str();
-  cmd->add_option("--config", o->config, "Perception YAML (see config/perception.yaml)")->check(CLI::ExistingFile);
-  cmd->add_option("--robot-config", o->robot_config, "Robot YAML (missing fields: the preset's values)")
-      ->check(CLI::ExistingFile);
+  add_robot_options(*cmd, *o);
   cmd->add_option("--y-d", o->y_d,
                   "Desired offset, m; its sign must match the dataset's side (> 0: structure on the right). "
                   "Default: meta.yaml's y_d (and side_schedule)");
-  cmd->add_flag("--no-window", o->no_window, "Never open a window");
-  cmd->add_flag("--no-video", o->no_video, "Do not write run.mp4 (faster)");
-  cmd->add_option("--snapshot-every", o->snapshot_every, "Also write every K-th frame as DIR/frames/frame_NNNNNN.png");
-  cmd->add_option("--out", o->out, "Output directory")->required();
+  add_view_options(*cmd, *o);
   cmd->callback([o]() { run(*o); });
 }
 

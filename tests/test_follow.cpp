@@ -9,8 +9,10 @@
 #include <string>
 
 #include "common/bench_suite.hpp"
+#include "common/controller_slot.hpp"
 #include "common/follow_loop.hpp"
 #include "edgetrack/control/config.hpp"
+#include "edgetrack/data/robot_presets.hpp"
 
 namespace edgetrack::apps {
 namespace {
@@ -136,6 +138,26 @@ TEST(Follow, IndoorCourseWithPerceptionNeverTouchesAStructure) {
   EXPECT_GT(r.summary.distance, 24.0) << "the course is about 25 m";
   EXPECT_EQ(r.summary.final_status, FollowStatus::Tracking);
   EXPECT_LT(r.summary.rms_ey, 0.2);
+}
+
+// The supervisor's controller follows the set point: the side switch's y_d
+// and the coasting speed rebuild it, with the robot's other settings kept.
+TEST(ControllerSlot, RebuildsForANewOffsetOrSpeedOnly) {
+  const control::ControllerConfig base = data::robot_preset(control::RobotKind::SkidSteer).controller;
+  ControllerSlot slot(base);
+  EXPECT_THROW(slot.at_speed(0.5), std::logic_error);
+  control::Controller* a = &slot.for_offset(1.0);
+  EXPECT_TRUE(slot.has_offset(1.0));
+  EXPECT_EQ(a->config().v_desired, base.v_desired);
+  EXPECT_EQ(&slot.for_offset(1.0), a);  // same set point: the same controller, its memory kept
+  const control::Controller& slow = slot.at_speed(0.25 * base.v_desired);
+  EXPECT_DOUBLE_EQ(slow.config().v_desired, 0.25 * base.v_desired);
+  EXPECT_DOUBLE_EQ(slow.config().y_d, 1.0);
+  const control::Controller& left = slot.for_offset(-1.0);  // a side switch: the base speed again
+  EXPECT_DOUBLE_EQ(left.config().y_d, -1.0);
+  EXPECT_DOUBLE_EQ(left.config().v_desired, base.v_desired);
+  EXPECT_FALSE(slot.has_offset(1.0));
+  EXPECT_THROW(slot.for_offset(0.0), std::invalid_argument);  // y_d 0 says no side
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "common/controller_slot.hpp"
 #include "common/footprint.hpp"
 #include "edgetrack/control/laws.hpp"
 #include "edgetrack/data/raycaster.hpp"
@@ -93,8 +94,7 @@ struct FollowLoop::Impl {
   std::optional<data::OdometrySim> odo;
   std::optional<data::RobotSimulator> robot;
   std::optional<perception::EdgeTracker> tracker;
-  std::optional<control::Controller> controller;
-  double controller_y_d = 0.0;
+  std::optional<ControllerSlot> controller;
   double dt = 0.04;
   std::size_t k = 0;
   data::Pose3 prev_truth3{};
@@ -120,15 +120,6 @@ struct FollowLoop::Impl {
     return std::copysign(std::abs(*cfg.y_d), piece.y_d);
   }
 
-  void ensure_controller(double y_d) {
-    if (controller && controller_y_d == y_d) return;
-    control::ControllerConfig cc = cfg.robot.controller;
-    cc.y_d = y_d;
-    const auto errors = control::validate(cc);
-    if (!errors.empty()) throw std::invalid_argument(errors.front());
-    controller.emplace(cc);
-    controller_y_d = y_d;
-  }
 };
 
 FollowLoop::FollowLoop(const FollowConfig& config) : impl_(std::make_unique<Impl>()) {
@@ -156,7 +147,8 @@ FollowLoop::FollowLoop(const FollowConfig& config) : impl_(std::make_unique<Impl
   m.prev_odom = m.odo->pose();
   m.tracker.emplace(config.tracker, config.scenario.sensor_pose,
                     config.scenario.lidar.kind == data::SensorKind::Lidar3D);
-  m.ensure_controller(y_d0);
+  m.controller.emplace(config.robot.controller);
+  m.controller->for_offset(y_d0);
   m.route_distance = m.world.route_start;
 }
 
@@ -212,8 +204,8 @@ const FollowStep& FollowLoop::step() {
   perception::ScanInput in{f.t, &f.scan, f.odom, control::structure_side(f.y_d), f.y_d};
   f.estimate = m.tracker->process(in);
   // A new edge piece (the side switches): the old edge says nothing about it.
-  if (m.controller_y_d != f.y_d) m.has_valid = false;
-  m.ensure_controller(f.y_d);
+  if (!m.controller->has_offset(f.y_d)) m.has_valid = false;
+  control::Controller* controller = &m.controller->for_offset(f.y_d);
 
   // Safety supervisor: follow the estimate, else coast on the last valid
   // edge for at most coast_distance, else stop.
@@ -286,20 +278,11 @@ const FollowStep& FollowLoop::step() {
   if (drive) {
     // The coasting speed goes through the controller's own v_desired so its
     // saturations and speed profile still apply.
-    control::ControllerConfig cc = m.controller->config();
-    if (speed_factor != 1.0) {
-      cc.v_desired = m.cfg.robot.controller.v_desired * speed_factor;
-    } else {
-      cc.v_desired = m.cfg.robot.controller.v_desired;
-    }
-    if (cc.v_desired != m.controller->config().v_desired) {
-      // Rebuild with the new speed; the previous command is forgotten, so
-      // rate limits start from the measured actuators.
-      m.controller.emplace(cc);
-    }
-    f.control = m.controller->step(f.fed, measured, m.dt);
+    const double v = m.cfg.robot.controller.v_desired;
+    controller = &m.controller->at_speed(speed_factor != 1.0 ? v * speed_factor : v);
+    f.control = controller->step(f.fed, measured, m.dt);
   } else {
-    f.control = m.controller->stop(measured, m.dt);
+    f.control = controller->stop(measured, m.dt);
     // Stopped for an obstacle stays "obstacle" in the log (the run ends the same way).
     if (std::abs(measured.v) < m.cfg.safety.stopped_speed && f.status != FollowStatus::Obstacle) {
       f.status = FollowStatus::Stopped;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/controller_slot.hpp"
+
 namespace edgetrack::apps {
 
 const char* to_string(ReplayStatus s) {
@@ -18,8 +20,7 @@ struct Replayer::Impl {
   ReplayConfig cfg;
   data::DatasetMeta meta;
   std::optional<perception::EdgeTracker> tracker;
-  std::optional<control::Controller> controller;
-  double controller_y_d = 0.0;
+  std::optional<ControllerSlot> controller;
   std::optional<double> last_stamp;
   control::Command last_command{};
   ReplayStep current;
@@ -29,15 +30,6 @@ struct Replayer::Impl {
     return cfg.y_d ? std::copysign(std::abs(*cfg.y_d), side.y_d) : side.y_d;
   }
 
-  void ensure_controller(double y_d) {
-    if (controller && controller_y_d == y_d) return;
-    control::ControllerConfig cc = cfg.robot.controller;
-    cc.y_d = y_d;
-    const auto errors = control::validate(cc);
-    if (!errors.empty()) throw std::invalid_argument(errors.front());
-    controller.emplace(cc);
-    controller_y_d = y_d;
-  }
 };
 
 Replayer::Replayer(const ReplayConfig& config, const data::DatasetMeta& meta) : impl_(std::make_unique<Impl>()) {
@@ -52,7 +44,8 @@ Replayer::Replayer(const ReplayConfig& config, const data::DatasetMeta& meta) : 
   perception::TrackerConfig tc = config.tracker;
   if (!meta.odometry) tc.accumulate = false;  // unknown motion: a map would smear
   m.tracker.emplace(tc, meta.sensor_pose, meta.sensor == data::SensorKind::Lidar3D);
-  m.ensure_controller(m.y_d_at(0.0));
+  m.controller.emplace(config.robot.controller);
+  m.controller->for_offset(m.y_d_at(0.0));
 }
 
 Replayer::~Replayer() = default;
@@ -69,18 +62,18 @@ const ReplayStep& Replayer::step(double stamp, const data::Pose3& odom, const st
   const data::SideChange side = data::side_at(m.meta, stamp);
   r.y_d = m.y_d_at(stamp);
   r.estimate = m.tracker->process({stamp, &scan, odom, side.side, r.y_d});
-  m.ensure_controller(r.y_d);
+  control::Controller& controller = m.controller->for_offset(r.y_d);
   // dt <= 0 (a stamp going backwards) reaches the controller, which then
   // holds the steering (Diagnostics::dt_valid) rather than divide by it.
   const double dt = m.last_stamp ? stamp - *m.last_stamp : m.cfg.first_dt;
   m.last_stamp = stamp;
   if (r.estimate.valid) {
     r.status = ReplayStatus::Tracking;
-    r.control = m.controller->step(r.estimate.state, m.last_command, dt);
+    r.control = controller.step(r.estimate.state, m.last_command, dt);
   } else {
     r.status = r.estimate.status.find("past the end") != std::string::npos ? ReplayStatus::RowEnd
                                                                             : ReplayStatus::Lost;
-    r.control = m.controller->stop(m.last_command, dt);
+    r.control = controller.stop(m.last_command, dt);
   }
   m.last_command = r.control.command;
   return r;
