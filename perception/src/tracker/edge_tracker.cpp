@@ -105,9 +105,16 @@ std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector
     r[i] = to_robot(pts[i], robot);
     if (length > 0.0) vote[i] = 1.0 / (1.0 + (r[i].x() / length) * (r[i].x() / length));
   }
-  double best_votes = 0.0;
-  double best_cost = 1e18;
-  Eigen::Vector3d best_q = Eigen::Vector3d::Zero();
+  // One search keeps two winners: among the quadratics through the prior,
+  // and among all (the fallback when the prior's holds no majority).
+  struct Best {
+    double votes = 0.0, cost = 1e18;
+    Eigen::Vector3d q = Eigen::Vector3d::Zero();
+    void offer(double v, double c, const Eigen::Vector3d& cand) {
+      if (v > votes + 1e-9 || (v > votes - 1e-9 && c < cost)) *this = {v, c, cand};
+    }
+  };
+  Best with_prior, any;
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
       for (std::size_t k = j + 1; k < n; ++k) {
@@ -117,39 +124,32 @@ std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector
         a << 1, x0, x0 * x0, 1, x1, x1 * x1, 1, x2, x2 * x2;
         const Eigen::Vector3d q = a.colPivHouseholderQr().solve(Eigen::Vector3d(r[i].y(), r[j].y(), r[k].y()));
         if (!q.allFinite() || std::abs(2.0 * q(2)) > max_curvature) continue;
-        if (prior) {
-          const double x = prior->x();
-          if (std::abs(q(0) + q(1) * x + q(2) * x * x - prior->y()) > prior_gate) continue;
-        }
-        std::size_t count = 0;
         double votes = 0.0, cost = 0.0;
         for (std::size_t m = 0; m < n; ++m) {
           const Eigen::Vector2d& p = r[m];
           const double e = std::abs(p.y() - (q(0) + q(1) * p.x() + q(2) * p.x() * p.x()));
           if (e <= threshold) {
-            ++count;
             votes += vote[m];
             cost += e;
           }
         }
-        if (votes > best_votes + 1e-9 || (votes > best_votes - 1e-9 && cost < best_cost)) {
-          best_votes = votes;
-          best_cost = cost;
-          best_q = q;
+        any.offer(votes, cost, q);
+        if (prior) {
+          const double x = prior->x();
+          if (std::abs(q(0) + q(1) * x + q(2) * x * x - prior->y()) <= prior_gate) with_prior.offer(votes, cost, q);
         }
       }
     }
   }
   double total_votes = 0.0;
   for (double v : vote) total_votes += v;
-  if (2.0 * best_votes < total_votes) {
-    // No clear consensus: with a prior, try without it; else leave it to the fit.
-    return prior ? quadratic_consensus(pts, robot, threshold, max_curvature, length) : pts;
-  }
+  // No clear consensus: with a prior, try without it; else leave it to the fit.
+  const Best* best = prior && 2.0 * with_prior.votes >= total_votes ? &with_prior : &any;
+  if (2.0 * best->votes < total_votes) return pts;
   std::vector<Eigen::Vector2d> out;
   for (std::size_t i = 0; i < n; ++i) {
     const double x = r[i].x();
-    if (std::abs(r[i].y() - (best_q(0) + best_q(1) * x + best_q(2) * x * x)) <= threshold) out.push_back(pts[i]);
+    if (std::abs(r[i].y() - (best->q(0) + best->q(1) * x + best->q(2) * x * x)) <= threshold) out.push_back(pts[i]);
   }
   return out;
 }
