@@ -31,7 +31,7 @@ target_link_libraries(edgetrack_ros INTERFACE ${EDGETRACK_ROS_LIBS})
 # The bag reader, alone with the ROS headers.
 # bag_check.cpp (the structural check rosbag lacks) decompresses bz2/lz4
 # chunks with the libraries rosbag itself uses.
-add_library(edgetrack_import_rosbag OBJECT src/bag_source.cpp src/bag_check.cpp)
+add_library(edgetrack_import_rosbag OBJECT src/bag_source.cpp src/bag_check.cpp src/message_check.cpp)
 target_include_directories(edgetrack_import_rosbag PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(edgetrack_import_rosbag PRIVATE edgetrack::dataset edgetrack_ros)
 edgetrack_set_warnings(edgetrack_import_rosbag)

@@ -542,6 +542,58 @@ TEST(ImportBag, ShortPointCloud2DataNamesTheMessage) {
                         "row_step needs 32"));
 }
 
+// roscpp_serialization trusts length prefixes: a corrupt array length made
+// it allocate gigabytes for a TFMessage (fuzz_bag, out of memory) before
+// noticing the short stream. The prefixes are checked first.
+TEST(ImportBag, HugeArrayLengthsAreErrorsNotAllocations) {
+  const fs::path dir = temp_dir("lengths");
+  auto u32 = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+  auto write_patched = [&](const std::string& name, auto&& fill, const std::string& marker, long offset) {
+    const fs::path path = dir / name;
+    {
+      rosbag::Bag bag(path.string(), rosbag::bagmode::Write);
+      fill(bag);
+    }
+    std::ifstream in(path, std::ios::binary);
+    std::string b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::size_t at = b.find(marker);
+    EXPECT_NE(at, std::string::npos) << name;
+    // The length field lies `offset` bytes from the marker.
+    if (at != std::string::npos) b.replace(static_cast<std::size_t>(static_cast<long>(at) + offset), 4, u32(0x7ffffff0U));
+    std::ofstream(path, std::ios::binary).write(b.data(), static_cast<std::streamsize>(b.size()));
+    return path.string();
+  };
+  // /tf: the transforms count sits just before the first header's seq.
+  const std::string tf = write_patched(
+      "tf.bag",
+      [](rosbag::Bag& bag) {
+        tf2_msgs::TFMessage m;
+        geometry_msgs::TransformStamped t;
+        t.header.seq = 0xC0FFEE42U;
+        t.header.stamp = ros::Time(1.0);
+        t.header.frame_id = "odom";
+        t.child_frame_id = "base_link";
+        t.transform.rotation.w = 1.0;
+        m.transforms.push_back(t);
+        bag.write("/tf", ros::Time(1.0), m);
+        bag.write("/points", ros::Time(1.0), cloud(1.0, {{1, 2, 3}}));
+      },
+      u32(0xC0FFEE42U), -4);
+  EXPECT_THAT(error_of([&] { im::import_recording(tf, (dir / "o1").string(), {}); }),
+              HasSubstr("tf.bag: topic /tf, message 0: corrupt tf2_msgs/TFMessage: field 'transforms' needs"));
+  // /scan: the ranges count follows range_max.
+  const std::string scan = write_patched(
+      "scan.bag",
+      [](rosbag::Bag& bag) {
+        auto m = laser(1.0, {1.0f, 2.0f});
+        m.range_max = 1234.5f;
+        bag.write("/scan", ros::Time(1.0), m);
+      },
+      [] { const float f = 1234.5f; return std::string(reinterpret_cast<const char*>(&f), 4); }(), 4);
+  EXPECT_THAT(error_of([&] { im::import_recording(scan, (dir / "o2").string(), {}); }),
+              HasSubstr("scan.bag: topic /scan, message 0: corrupt sensor_msgs/LaserScan: field 'ranges' needs"));
+}
+
 // --- the real recordings -----------------------------------------------------
 
 TEST(ImportReal, ScansDemoBagFrontScanWithoutOdometry) {

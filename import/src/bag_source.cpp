@@ -17,6 +17,7 @@
 #include <set>
 
 #include "bag_check.hpp"
+#include "message_check.hpp"
 #include "edgetrack/import/sources.hpp"
 #include "pose_track.hpp"
 
@@ -84,7 +85,30 @@ std::string choose(const std::map<std::string, std::string>& topics, const std::
 // Turns any exception from rosbag/roscpp_serialization into an ImportError
 // naming the message (a truncated or corrupt message overruns its stream).
 template <typename T>
+constexpr MessageKind kind_of();
+template <>
+constexpr MessageKind kind_of<sensor_msgs::LaserScan>() { return MessageKind::LaserScan; }
+template <>
+constexpr MessageKind kind_of<sensor_msgs::PointCloud2>() { return MessageKind::PointCloud2; }
+template <>
+constexpr MessageKind kind_of<nav_msgs::Odometry>() { return MessageKind::Odometry; }
+template <>
+constexpr MessageKind kind_of<tf2_msgs::TFMessage>() { return MessageKind::TFMessage; }
+
+template <typename T>
 boost::shared_ptr<T> instantiate(const rosbag::MessageInstance& m, const std::string& w) {
+  if (m.getDataType() == ros::message_traits::datatype<T>()) {
+    // The decoder trusts length prefixes (message_check.hpp): check them first.
+    std::vector<std::uint8_t> bytes(m.size());
+    ros::serialization::OStream out(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
+    try {
+      m.write(out);
+    } catch (const std::exception& e) {
+      throw ImportError(w + ": cannot read " + m.getDataType() + ": " + e.what());
+    }
+    const std::string bad = check_message(kind_of<T>(), bytes.data(), bytes.size());
+    if (!bad.empty()) throw ImportError(w + ": corrupt " + m.getDataType() + ": " + bad);
+  }
   boost::shared_ptr<T> msg;
   try {
     msg = m.instantiate<T>();
