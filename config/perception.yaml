@@ -32,8 +32,8 @@ ground:                  # 3D only
   max_slope_deg: 25.0
   voxel: 0.15            # m, thinning before RANSAC
   max_points: 2000       # of the thinned points (evenly strided) at most go to RANSAC; 0: all
-  band_min: 0.25         # m above the plane: kept band (trunks)
-  band_max: 1.1
+  band_min: 0.35         # m above the plane: kept band, the trunk zone (above grass, below the canopy)
+  band_max: 0.8
 cluster:
   tolerance: 0.25        # m
   cell: 0.0              # m: voxel columns merged into cells of this size before clustering (0: none)

@@ -141,10 +141,11 @@ TEST(Ground, RemovesASlopedPlaneAndKeepsTheTrunkBand) {
     }
   }
   int trunk_points = 0;
+  const ep::GroundConfig band;
   for (double z = 0.0; z < 3.0; z += 0.05) {  // a trunk at (6, -1.5), 3 m tall
     const double g = -0.8 + slope * 6.0;
     pts.emplace_back(6.0f, -1.5f, static_cast<float>(g + z));
-    trunk_points += (z >= 0.25 && z <= 1.1);
+    trunk_points += (z >= band.band_min && z <= band.band_max);
   }
   const auto r = ep::remove_ground(pts);
   ASSERT_TRUE(r.found);
@@ -158,7 +159,7 @@ TEST(Ground, RemovesASlopedPlaneAndKeepsTheTrunkBand) {
     }
   }
   EXPECT_GE(kept_trunk, trunk_points - 1);
-  EXPECT_LE(kept_ground, 5);  // 2 cm noise never reaches 0.25 m
+  EXPECT_LE(kept_ground, 5);  // 2 cm noise never reaches the band
 }
 
 TEST(Ground, NoPlaneKeepsPointsByHeight) {

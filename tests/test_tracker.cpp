@@ -62,10 +62,10 @@ struct Errors {
   double rms_y = 0, rms_theta = 0, valid_fraction = 0;
 };
 
-Errors run(const Recorded& rec, ep::Method method) {
-  ep::TrackerConfig c;
+Errors run(const Recorded& rec, ep::Method method, const ep::TrackerConfig& config = {}) {
+  ep::TrackerConfig c = config;
   c.method = method;
-  ep::EdgeTracker tracker(c, rec.scenario.sensor_pose, false);
+  ep::EdgeTracker tracker(c, rec.scenario.sensor_pose, rec.scenario.lidar.kind == ed::SensorKind::Lidar3D);
   const Side piece = rec.sides.front();
   double sy = 0, st = 0, travel = 0;
   int scored = 0, valid = 0;
@@ -125,6 +125,25 @@ TEST(EdgeTrackerSuite, SCurveWithinLooseBounds) {
   EXPECT_GE(e.valid_fraction, 0.96);
   EXPECT_LE(e.rms_y, 0.06);
   EXPECT_LE(e.rms_theta, ec::deg2rad(2.0));
+}
+
+// A 3D LiDAR on the suite's vineyard slope (8 % x 4 %, 5 cm roughness,
+// R 40 m), 12 m of it. The height band used to reach into the canopy
+// (0.25-1.1 m): every tree's cluster was a canopy blob, its centre 10-25 cm
+// off the trunk, and this run gave 59 cm. With the trunk-zone band: 3.1 cm,
+// 100 % valid (docs/perception.md); about twice that here, and the old
+// band must stay clearly worse, so the test says why the band is where it is.
+TEST(EdgeTrackerSuite, SlopedVineyardIn3DWithinLooseBounds) {
+  const Recorded rec = record(ed::make_scenario("rows-slope", 111, ed::SensorKind::Lidar3D, 12.0));
+  ASSERT_EQ(rec.scenario.lidar.kind, ed::SensorKind::Lidar3D);
+  const Errors e = run(rec, ep::Method::EdgeTrack);
+  EXPECT_GE(e.valid_fraction, 0.95);
+  EXPECT_LE(e.rms_y, 0.06);
+  EXPECT_LE(e.rms_theta, ec::deg2rad(2.0));
+  ep::TrackerConfig canopy_band;
+  canopy_band.ground.band_min = 0.25;
+  canopy_band.ground.band_max = 1.1;
+  EXPECT_GT(run(rec, ep::Method::EdgeTrack, canopy_band).rms_y, 2.0 * e.rms_y);
 }
 
 // rows-arc seed 2 starts beside a missing tree on the clothoid: the next

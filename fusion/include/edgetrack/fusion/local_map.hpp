@@ -38,7 +38,7 @@ struct LocalMapConfig {
   // 2.5D: points and the sensor origin go into the tree at height 0, so it
   // holds one cell per (x, y) column and rays run in the horizontal plane
   // (one per ray_angle of azimuth). For a 3D sensor's height band (trunks,
-  // 0.25-1.1 m): one OctoMap update per occupied column instead of one per
+  // 0.35-0.8 m): one OctoMap update per occupied column instead of one per
   // voxel of the band, and rays per azimuth instead of per azimuth and
   // elevation. Means and raw points keep their true z; what is lost is only
   // what the clustering drops anyway (which height of a column is occupied).

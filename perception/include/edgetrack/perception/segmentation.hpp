@@ -21,11 +21,15 @@ struct GroundConfig {
   // ~ iterations x points (a VLP-16 scan thins to ~10 k voxels: ground
   // 22 -> 10 M instructions per scan). 0: all.
   int max_points = 2000;
-  // Kept: points between these heights above the plane, m. The default band
-  // holds trunks and posts, and leaves out grass and weeds below and most of
-  // the canopy above.
-  double band_min = 0.25;
-  double band_max = 1.1;
+  // Kept: points between these heights above the plane, m: the trunk zone,
+  // above the grass (the suite's is at most 0.3 m) and below the bulk of
+  // the canopy. A band reaching into the canopy (it was 0.25-1.1 m) makes
+  // every tree's cluster a blob of canopy hits around a small trunk: the
+  // RANSAC circle then finds no consensus and the Kasa or centroid fallback
+  // puts the centre 10-25 cm off, towards the robot (slope-3d 19 -> 3.7 cm
+  // with this band, docs/perception.md).
+  double band_min = 0.35;
+  double band_max = 0.8;
 };
 
 struct GroundResult {
