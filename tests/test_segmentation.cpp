@@ -253,3 +253,39 @@ TEST(Clusters, SmallClusterIsAPostOnlyWithEnoughSupport) {
   for (const auto& k : c) leg = leg || (k.size() == 1 && k[0] == 0);
   EXPECT_TRUE(leg);
 }
+
+// rows-straight's canopy discs (0.2 m at the scan plane) are rings of hits
+// round their trunk, seen from all sides as the robot passes; a weed between
+// the row and the robot merges into the cluster. No circle holds half the
+// points, so the Kasa path gives the centre: plainly fitted, the weed pulls it
+// 4 cm towards the robot (up to 10 cm measured on the suite); the
+// Tukey-reweighted fit gives the weed no weight. (A weed holding a fifth of
+// the points or more is absorbed by the first fit and keeps its pull.)
+TEST(Models, WeedMergedIntoACanopyRingDoesNotPullItsCentre) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Eigen::Vector2d c(5.0, 1.5), sensor(3.0, 0.0), weed(5.0, 1.14);
+  std::vector<Eigen::Vector2d> pts;
+  for (int i = 0; i < 110; ++i) {  // a ring 0.17-0.26 m from the trunk centre
+    const double a = 2.0 * M_PI * u(rng), r = 0.17 + 0.09 * u(rng);
+    pts.push_back(c + r * Eigen::Vector2d(std::cos(a), std::sin(a)));
+  }
+  for (int i = 0; i < 15; ++i) {  // a weed 0.36 m from it, 0.1 m across
+    const double a = 2.0 * M_PI * u(rng), r = 0.05 * std::sqrt(u(rng));
+    pts.push_back(weed + r * Eigen::Vector2d(std::cos(a), std::sin(a)));
+  }
+  ep::ModelConfig plain;
+  plain.canopy_robust_iterations = 0;
+  const auto before = ep::fit_structure(pts, sensor, plain);
+  ASSERT_EQ(before.kind, ep::StructureModel::Kind::Trunk);
+  ASSERT_FALSE(before.circle_fitted);
+  ASSERT_GT((before.centre - c).norm(), 0.03);  // the weed's pull this test is about (4 cm)
+  const auto m = ep::fit_structure(pts, sensor);
+  EXPECT_EQ(m.kind, ep::StructureModel::Kind::Trunk);
+  EXPECT_FALSE(m.circle_fitted);
+  EXPECT_LT((m.centre - c).norm(), 0.01);
+  EXPECT_NEAR(m.radius, 0.2, 0.04);
+  // Without the weed both fits agree: the reweighting only removes outliers.
+  pts.resize(110);
+  EXPECT_LT((ep::fit_structure(pts, sensor).centre - ep::fit_structure(pts, sensor, plain).centre).norm(), 0.01);
+}

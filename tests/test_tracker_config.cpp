@@ -26,6 +26,8 @@ TEST(TrackerConfig, ShippedFileEqualsTheDefaults) {
   EXPECT_DOUBLE_EQ(c.ground.band_max, d.ground.band_max);
   EXPECT_DOUBLE_EQ(c.cluster.tolerance, d.cluster.tolerance);
   EXPECT_DOUBLE_EQ(c.model.canopy_radius_max, d.model.canopy_radius_max);
+  EXPECT_EQ(c.model.canopy_robust_iterations, d.model.canopy_robust_iterations);
+  EXPECT_DOUBLE_EQ(c.model.canopy_robust_max_radius, d.model.canopy_robust_max_radius);
   EXPECT_DOUBLE_EQ(c.selection.chain_tolerance_per_m, d.selection.chain_tolerance_per_m);
   EXPECT_DOUBLE_EQ(c.fit.noise_sigma, d.fit.noise_sigma);
   EXPECT_DOUBLE_EQ(c.fit.outlier_min, d.fit.outlier_min);

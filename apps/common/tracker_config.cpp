@@ -96,6 +96,7 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
   }
   if (const YAML::Node m = root["model"]) {
     r.check_keys(m, "model", {"trunk_max_extent", "segment_max_thickness_ratio", "radius_min", "canopy_radius_max", "radius_max", "circle_threshold", "line_threshold",
+                              "canopy_robust_iterations", "canopy_robust_max_radius",
                               "segment_sample", "split_max_segments", "split_min_length", "split_max_gap",
                               "split_min_explained"});
     r.number(m, "model", "trunk_max_extent", c.model.trunk_max_extent);
@@ -104,6 +105,9 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text, con
     r.number(m, "model", "canopy_radius_max", c.model.canopy_radius_max);
     r.number(m, "model", "radius_max", c.model.radius_max);
     r.number(m, "model", "circle_threshold", c.model.circle_threshold);
+    r.integer(m, "model", "canopy_robust_iterations", c.model.canopy_robust_iterations);
+    r.number(m, "model", "canopy_robust_max_radius", c.model.canopy_robust_max_radius);
+    require(r, m, "model.canopy_robust_iterations", c.model.canopy_robust_iterations >= 0, "must be >= 0 (0: plain Kasa)");
     r.number(m, "model", "line_threshold", c.model.line_threshold);
     r.number(m, "model", "segment_sample", c.model.segment_sample);
     require(r, m, "model.segment_sample", c.model.segment_sample > 0.0, "must be > 0");

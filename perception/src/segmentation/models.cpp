@@ -51,6 +51,7 @@ class RansacMemo {
     bool ok = false;
     std::vector<float> values;
     std::vector<int> indices;
+    std::vector<double> circle;  // robust_kasa: centre x, y, radius
   };
   const Result* find(const std::string& key) {
     if (auto it = current_.find(key); it != current_.end()) return &it->second;
@@ -70,20 +71,30 @@ class RansacMemo {
   std::unordered_map<std::string, Result> current_, previous_;
 };
 
-bool ransac(const std::vector<Eigen::Vector2d>& pts, int model, double threshold, double rmin, double rmax,
-            pcl::ModelCoefficients& coefficients, pcl::PointIndices& inliers) {
-  thread_local RansacMemo memo;
-  const double params[4] = {static_cast<double>(model), threshold, rmin, rmax};
+// The memo's key: the parameters and the points, byte for byte.
+std::string memo_key(const double (&params)[4], const std::vector<Eigen::Vector2d>& pts) {
   std::string key(sizeof params + pts.size() * sizeof(Eigen::Vector2d), '\0');
   std::memcpy(key.data(), params, sizeof params);
   if (!pts.empty()) std::memcpy(key.data() + sizeof params, pts.data(), pts.size() * sizeof(Eigen::Vector2d));
-  const RansacMemo::Result* r = memo.find(key);
+  return key;
+}
+
+RansacMemo& memo() {
+  thread_local RansacMemo m;
+  return m;
+}
+
+bool ransac(const std::vector<Eigen::Vector2d>& pts, int model, double threshold, double rmin, double rmax,
+            pcl::ModelCoefficients& coefficients, pcl::PointIndices& inliers) {
+  const double params[4] = {static_cast<double>(model), threshold, rmin, rmax};
+  const std::string key = memo_key(params, pts);
+  const RansacMemo::Result* r = memo().find(key);
   if (!r) {
     RansacMemo::Result fresh;
     fresh.ok = ransac_uncached(pts, model, threshold, rmin, rmax, coefficients, inliers);
     fresh.values = coefficients.values;
     fresh.indices = inliers.indices;
-    memo.store(key, std::move(fresh));
+    memo().store(key, std::move(fresh));
     return !inliers.indices.empty();
   }
   coefficients.values = r->values;
@@ -94,16 +105,19 @@ bool ransac(const std::vector<Eigen::Vector2d>& pts, int model, double threshold
 // Kasa's algebraic circle fit: least squares on x^2 + y^2 + D x + E y + F = 0.
 // Closed form; fine for a half-seen trunk and for a filled blob of canopy hits
 // (centre ~ the blob's centre), where a RANSAC circle finds no consensus.
-bool kasa_circle(const std::vector<Eigen::Vector2d>& pts, Eigen::Vector2d& centre, double& radius) {
+// `weights` (optional): one per point, >= 0.
+bool kasa_circle(const std::vector<Eigen::Vector2d>& pts, Eigen::Vector2d& centre, double& radius,
+                 const std::vector<double>* weights = nullptr) {
   if (pts.size() < 3) return false;
   Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
   Eigen::Vector3d b = Eigen::Vector3d::Zero();
   const Eigen::Vector2d o = pts.front();  // shift for conditioning
-  for (const auto& q : pts) {
-    const Eigen::Vector2d p = q - o;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Eigen::Vector2d p = pts[i] - o;
     const Eigen::Vector3d row(p.x(), p.y(), 1.0);
-    a += row * row.transpose();
-    b -= row * p.squaredNorm();
+    const double w = weights ? (*weights)[i] : 1.0;
+    a += w * row * row.transpose();
+    b -= w * row * p.squaredNorm();
   }
   const Eigen::Vector3d x = a.ldlt().solve(b);
   if (!x.allFinite()) return false;
@@ -112,6 +126,55 @@ bool kasa_circle(const std::vector<Eigen::Vector2d>& pts, Eigen::Vector2d& centr
   if (!(r2 > 0.0)) return false;
   radius = std::sqrt(r2);
   return true;
+}
+
+// Kasa's fit reweighted by Tukey's biweight of each point's distance off the
+// circle, the scale 1.4826 x its median (no less than `min_scale`), cut at 3
+// scales. A canopy disc cut by the scan plane is a ring of hits around its
+// trunk; a weed beside it merged into the cluster lies off that ring and
+// pulled the plain fit's centre by up to 10 cm (rows-straight). Starts from
+// and falls back to the plain fit.
+bool robust_kasa_uncached(const std::vector<Eigen::Vector2d>& pts, int iterations, double min_scale,
+                          Eigen::Vector2d& centre, double& radius) {
+  if (!kasa_circle(pts, centre, radius)) return false;
+  std::vector<double> w(pts.size()), res(pts.size()), abs_res(pts.size());
+  for (int it = 0; it < iterations; ++it) {
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      res[i] = (pts[i] - centre).norm() - radius;
+      abs_res[i] = std::abs(res[i]);
+    }
+    const auto mid = abs_res.begin() + static_cast<std::ptrdiff_t>(abs_res.size() / 2);
+    std::nth_element(abs_res.begin(), mid, abs_res.end());
+    const double cut = 3.0 * std::max(min_scale, 1.4826 * *mid);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const double u = res[i] / cut;
+      w[i] = std::abs(u) < 1.0 ? (1.0 - u * u) * (1.0 - u * u) : 0.0;
+    }
+    Eigen::Vector2d c;
+    double r = 0.0;
+    if (!kasa_circle(pts, c, r, &w)) break;  // too few weighted points: keep the last fit
+    centre = c;
+    radius = r;
+  }
+  return true;
+}
+
+// Memoised like the RANSAC fits (a blob behind the robot keeps its points
+// scan after scan): exact reuse, not an approximation.
+bool robust_kasa_circle(const std::vector<Eigen::Vector2d>& pts, int iterations, double min_scale,
+                        Eigen::Vector2d& centre, double& radius) {
+  const double params[4] = {-1.0, static_cast<double>(iterations), min_scale, 0.0};
+  const std::string key = memo_key(params, pts);
+  const RansacMemo::Result* r = memo().find(key);
+  if (!r) {
+    RansacMemo::Result fresh;
+    fresh.ok = robust_kasa_uncached(pts, iterations, min_scale, centre, radius);
+    fresh.circle = {centre.x(), centre.y(), radius};
+    r = &memo().store(key, std::move(fresh));
+  }
+  centre = {r->circle[0], r->circle[1]};
+  radius = r->circle[2];
+  return r->ok;
 }
 
 // Edge points every `step` m from a to b: a long wall does not outweigh a
@@ -299,6 +362,14 @@ StructureModel fit_structure(const std::vector<Eigen::Vector2d>& cluster, const 
       // The near arc of a canopy grazed by the scan plane: its centre is the
       // trunk's (a canopy is centred on its trunk).
       m.centre = kc;
+      Eigen::Vector2d rc;
+      double rr = 0.0;
+      if (config.canopy_robust_iterations > 0 && m.radius <= config.canopy_robust_max_radius &&
+          robust_kasa_circle(cluster, config.canopy_robust_iterations, config.circle_threshold, rc, rr) &&
+          rr <= config.canopy_radius_max && behind(rc) && (rc - mean).norm() <= rr + 0.05) {
+        m.centre = rc;
+        m.radius = rr;
+      }
     } else {
       // Few points: the centroid pushed away from the sensor by the mean
       // depth of a half circle of the seen size.

@@ -76,6 +76,11 @@ struct ModelConfig {
   double radius_max = 0.3;
   double canopy_radius_max = 1.2;   // m, largest arc taken as a canopy around a trunk
   double circle_threshold = 0.02;   // m, circle inlier distance
+  // Iterations of the Tukey-reweighted Kasa fit of a blob no RANSAC circle
+  // explains (a canopy disc cut by the scan plane, a weed merged into it):
+  // points far off the fitted circle (the weed) lose their weight. 0: plain Kasa.
+  int canopy_robust_iterations = 5;
+  double canopy_robust_max_radius = 0.3;  // m: larger blobs (dense foliage, one-sided arcs) keep plain Kasa
   double line_threshold = 0.05;     // m, line inlier distance
   double segment_sample = 0.15;     // m between edge points along a segment
   // Corners. A cluster longer than trunk_max_extent and too thick for one
