@@ -49,7 +49,7 @@ model:
   radius_max: 0.3
   canopy_radius_max: 1.2 # m, Kasa arc taken as a canopy around a trunk
   circle_threshold: 0.02 # m
-  canopy_robust_iterations: 5   # Tukey-reweighted Kasa on canopy blobs (a merged weed loses its pull); 0: plain Kasa
+  canopy_robust_iterations: 0   # >0: Tukey-reweighted Kasa on canopy blobs (a merged weed loses its pull; 5 measured, off: docs/perception.md); 0: plain Kasa
   canopy_robust_max_radius: 0.3 # m: larger blobs keep the plain Kasa fit
   line_threshold: 0.05   # m
   segment_sample: 0.15   # m between edge points along a segment

@@ -274,18 +274,19 @@ TEST(Models, WeedMergedIntoACanopyRingDoesNotPullItsCentre) {
     const double a = 2.0 * M_PI * u(rng), r = 0.05 * std::sqrt(u(rng));
     pts.push_back(weed + r * Eigen::Vector2d(std::cos(a), std::sin(a)));
   }
-  ep::ModelConfig plain;
+  ep::ModelConfig plain, robust;
   plain.canopy_robust_iterations = 0;
+  robust.canopy_robust_iterations = 5;
   const auto before = ep::fit_structure(pts, sensor, plain);
   ASSERT_EQ(before.kind, ep::StructureModel::Kind::Trunk);
   ASSERT_FALSE(before.circle_fitted);
   ASSERT_GT((before.centre - c).norm(), 0.03);  // the weed's pull this test is about (4 cm)
-  const auto m = ep::fit_structure(pts, sensor);
+  const auto m = ep::fit_structure(pts, sensor, robust);
   EXPECT_EQ(m.kind, ep::StructureModel::Kind::Trunk);
   EXPECT_FALSE(m.circle_fitted);
   EXPECT_LT((m.centre - c).norm(), 0.01);
   EXPECT_NEAR(m.radius, 0.2, 0.04);
   // Without the weed both fits agree: the reweighting only removes outliers.
   pts.resize(110);
-  EXPECT_LT((ep::fit_structure(pts, sensor).centre - ep::fit_structure(pts, sensor, plain).centre).norm(), 0.01);
+  EXPECT_LT((ep::fit_structure(pts, sensor, robust).centre - ep::fit_structure(pts, sensor, plain).centre).norm(), 0.01);
 }

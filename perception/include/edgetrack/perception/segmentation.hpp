@@ -78,8 +78,10 @@ struct ModelConfig {
   double circle_threshold = 0.02;   // m, circle inlier distance
   // Iterations of the Tukey-reweighted Kasa fit of a blob no RANSAC circle
   // explains (a canopy disc cut by the scan plane, a weed merged into it):
-  // points far off the fitted circle (the weed) lose their weight. 0: plain Kasa.
-  int canopy_robust_iterations = 5;
+  // points far off the fitted circle (the weed) lose their weight. 0: plain
+  // Kasa, the default: 5 improved most 2D rows but moved selection episodes
+  // (scurve-2d y RMS 4.97 -> 6.39 cm; docs/perception.md).
+  int canopy_robust_iterations = 0;
   double canopy_robust_max_radius = 0.3;  // m: larger blobs (dense foliage, one-sided arcs) keep plain Kasa
   double line_threshold = 0.05;     // m, line inlier distance
   double segment_sample = 0.15;     // m between edge points along a segment
