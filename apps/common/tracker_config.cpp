@@ -152,12 +152,16 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
                   {"canopy_radius_max", &Model::canopy_radius_max},
                   {"radius_max", &Model::radius_max},
                   {"circle_threshold", &Model::circle_threshold},
+                  {"canopy_robust_iterations", &Model::canopy_robust_iterations},
+                  {"canopy_robust_max_radius", &Model::canopy_robust_max_radius},
                   {"line_threshold", &Model::line_threshold},
                   {"segment_sample", &Model::segment_sample},
                   {"split_max_segments", &Model::split_max_segments},
                   {"split_min_length", &Model::split_min_length},
                   {"split_max_gap", &Model::split_max_gap},
                   {"split_min_explained", &Model::split_min_explained}});
+    require(r, m, "model.canopy_robust_iterations", c.model.canopy_robust_iterations >= 0,
+            "must be >= 0 (0: plain Kasa)");
     require(r, m, "model.segment_sample", c.model.segment_sample > 0.0, "must be > 0");
     require(r, m, "model.split_max_segments", c.model.split_max_segments >= 0,
             "must be >= 0 (0: no split)");
