@@ -85,9 +85,9 @@ ViewFrame view_frame(const data::Dataset& d, const ReplayStep& r, const data::Po
 void run(const ReplayOptions& o) {
   const data::Dataset d = data::read_dataset(o.dataset);
   if (d.size() == 0) throw std::runtime_error(o.dataset + ": the dataset has no scans");
-  const control::RobotKind kind = robot_kind_from_string(o.robot);
   ReplayConfig cfg;
   cfg.robot = robot_model(o);
+  const control::RobotKind kind = cfg.robot.controller.kind;
   if (!o.config.empty()) cfg.tracker = load_tracker_config(o.config);
   cfg.y_d = o.y_d;
   const double period = median_period(d);

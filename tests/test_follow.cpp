@@ -146,10 +146,9 @@ TEST(ControllerSlot, RebuildsForANewOffsetOrSpeedOnly) {
   const control::ControllerConfig base = data::robot_preset(control::RobotKind::SkidSteer).controller;
   ControllerSlot slot(base);
   EXPECT_THROW(slot.at_speed(0.5), std::logic_error);
-  control::Controller* a = &slot.for_offset(1.0);
+  const control::Controller& a = slot.for_offset(1.0);
   EXPECT_TRUE(slot.has_offset(1.0));
-  EXPECT_EQ(a->config().v_desired, base.v_desired);
-  EXPECT_EQ(&slot.for_offset(1.0), a);  // same set point: the same controller, its memory kept
+  EXPECT_EQ(a.config().v_desired, base.v_desired);
   const control::Controller& slow = slot.at_speed(0.25 * base.v_desired);
   EXPECT_DOUBLE_EQ(slow.config().v_desired, 0.25 * base.v_desired);
   EXPECT_DOUBLE_EQ(slow.config().y_d, 1.0);
@@ -158,6 +157,22 @@ TEST(ControllerSlot, RebuildsForANewOffsetOrSpeedOnly) {
   EXPECT_DOUBLE_EQ(left.config().v_desired, base.v_desired);
   EXPECT_FALSE(slot.has_offset(1.0));
   EXPECT_THROW(slot.for_offset(0.0), std::invalid_argument);  // y_d 0 says no side
+}
+
+// The same set point keeps the controller and its memory of the previous
+// command (the steering rate limit goes on from it); a new one starts from
+// the measured actuators.
+TEST(ControllerSlot, KeepsTheControllerForTheSameOffset) {
+  ControllerSlot slot(data::robot_preset(control::RobotKind::FourWheelSteering).controller);
+  const control::FrenetState far{0.0, 1.0, 0.0, 0.0};  // 2.5 m from y_d -1.5: full steering wanted
+  const control::Command still{};                    // the actuators have not moved
+  const double dt = 0.04;
+  const double first = slot.for_offset(-1.5).step(far, still, dt).command.delta_f;
+  const double second = slot.for_offset(-1.5).step(far, still, dt).command.delta_f;
+  EXPECT_GT(std::abs(first), 1e-3);
+  EXPECT_NEAR(std::abs(second), 2.0 * std::abs(first), 1e-9);  // one more rate step from the last command
+  const double rebuilt = slot.for_offset(-1.4).step(far, still, dt).command.delta_f;
+  EXPECT_NEAR(std::abs(rebuilt), std::abs(first), 1e-9);  // from the measured actuators again
 }
 
 }  // namespace

@@ -278,8 +278,7 @@ const FollowStep& FollowLoop::step() {
   if (drive) {
     // The coasting speed goes through the controller's own v_desired so its
     // saturations and speed profile still apply.
-    const double v = m.cfg.robot.controller.v_desired;
-    controller = &m.controller->at_speed(speed_factor != 1.0 ? v * speed_factor : v);
+    controller = &m.controller->at_speed(m.cfg.robot.controller.v_desired * speed_factor);
     f.control = controller->step(f.fed, measured, m.dt);
   } else {
     f.control = controller->stop(measured, m.dt);

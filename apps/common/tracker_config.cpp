@@ -162,6 +162,8 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
                   {"split_min_explained", &Model::split_min_explained}});
     require(r, m, "model.canopy_robust_iterations", c.model.canopy_robust_iterations >= 0,
             "must be >= 0 (0: plain Kasa)");
+    require(r, m, "model.canopy_robust_max_radius", c.model.canopy_robust_max_radius > 0.0,
+            "must be > 0 m");
     require(r, m, "model.segment_sample", c.model.segment_sample > 0.0, "must be > 0");
     require(r, m, "model.split_max_segments", c.model.split_max_segments >= 0,
             "must be >= 0 (0: no split)");

@@ -58,7 +58,10 @@ class Reader {
   bool integer(const YAML::Node& map, const std::string& prefix, const std::string& key, int& out) const {
     double v = 0.0;
     if (!number(map, prefix, key, v)) return false;
-    if (v != std::floor(v)) fail(map[key], prefix.empty() ? key : prefix + "." + key, "expected an integer");
+    const std::string field = prefix.empty() ? key : prefix + "." + key;
+    if (v != std::floor(v)) fail(map[key], field, "expected an integer");
+    // Casting a double outside int's range is undefined behaviour.
+    if (v < -2147483648.0 || v > 2147483647.0) fail(map[key], field, "out of the integer range");
     out = static_cast<int>(v);
     return true;
   }
@@ -69,7 +72,7 @@ class Reader {
     try {
       out = n.as<bool>();
     } catch (const YAML::Exception&) {
-      fail(n, prefix + "." + key, "expected true or false");
+      fail(n, prefix.empty() ? key : prefix + "." + key, "expected true or false");
     }
     return true;
   }

@@ -82,8 +82,6 @@ std::string choose(const std::map<std::string, std::string>& topics, const std::
                                (types.count(kOdometry) ? "odom" : "scan") + "-topic"));
 }
 
-// Turns any exception from rosbag/roscpp_serialization into an ImportError
-// naming the message (a truncated or corrupt message overruns its stream).
 template <typename T>
 constexpr MessageKind kind_of();
 template <>
@@ -95,18 +93,23 @@ constexpr MessageKind kind_of<nav_msgs::Odometry>() { return MessageKind::Odomet
 template <>
 constexpr MessageKind kind_of<tf2_msgs::TFMessage>() { return MessageKind::TFMessage; }
 
+// Turns any exception from rosbag/roscpp_serialization into an ImportError
+// naming the message (a truncated or corrupt message overruns its stream).
 template <typename T>
 boost::shared_ptr<T> instantiate(const rosbag::MessageInstance& m, const std::string& w) {
-  if (m.getDataType() == ros::message_traits::datatype<T>()) {
-    // The decoder trusts length prefixes (message_check.hpp): check them first.
-    std::vector<std::uint8_t> bytes(m.size());
-    ros::serialization::OStream out(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
+  // The decoder trusts array length prefixes (message_check.hpp): check them
+  // first, for a message of the expected definition (name and md5; another
+  // one gets the "not the expected type" error below).
+  if (m.isType<T>()) {
+    std::string bad;
     try {
+      std::vector<std::uint8_t> bytes(m.size());
+      ros::serialization::OStream out(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
       m.write(out);
+      bad = check_message(kind_of<T>(), bytes.data(), bytes.size());
     } catch (const std::exception& e) {
       throw ImportError(w + ": cannot read " + m.getDataType() + ": " + e.what());
     }
-    const std::string bad = check_message(kind_of<T>(), bytes.data(), bytes.size());
     if (!bad.empty()) throw ImportError(w + ": corrupt " + m.getDataType() + ": " + bad);
   }
   boost::shared_ptr<T> msg;

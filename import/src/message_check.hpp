@@ -1,9 +1,11 @@
 #pragma once
 // A bounds check of a serialised ROS message before roscpp_serialization
-// decodes it. The decoder trusts every length prefix: a corrupt array or
-// string length of up to 4 G makes it allocate (and value-initialise) that
-// many elements before it notices the stream is short, which exhausts
-// memory instead of failing (found by fuzz_bag, a TFMessage).
+// decodes it. The decoder resizes an array to its length prefix before it
+// reads the elements: a corrupt length of up to 4 G makes it allocate (and
+// value-initialise) that many elements before it notices the stream is
+// short, which exhausts memory instead of failing (found by fuzz_bag, a
+// TFMessage). Strings are checked against the stream by the decoder; the
+// walk below still reads their lengths to find the fields after them.
 #include <cstddef>
 #include <cstdint>
 #include <string>
