@@ -3,7 +3,7 @@
 # builds the libraries, apps, unit tests and fuzz targets with clang-14,
 # AddressSanitizer + UndefinedBehaviorSanitizer (every report fatal) and
 # libFuzzer coverage into build-asan/ (no benchmarks), runs the tests (all
-# but four, see below), then each
+# but a few, see below), then each
 # libFuzzer target for a few seconds over its kept corpus.
 # Exit code 0 = no test failed and no sanitizer or fuzzer found anything.
 set -euo pipefail
@@ -28,6 +28,8 @@ source ./scripts/sanitizer_env.sh
 # which clang -O1 does not reproduce to the millimetre; `edgetrack regress`
 # itself still runs here on the CLI tests' data.
 # And EdgeTrackerSuite.*: two full 40 m suite runs (accuracy, not memory; a minute under ASan).
-exclude='^regress_recorded$|^consumer_find_package$|^EdgeFit.StraightRowCentimetreAndSubDegree$|^Robots/FollowStraight.TracksTheRowAfterSettling/|^CarLike.MatchesTheClosedLoopEquationWithIdealActuators$|^EdgeTrackerSuite\.'
+# And BenchCli.QuickReportIsCompleteAndFinite: `bench --quick` re-runs code the
+# other tests cover (60 s under ASan, the slowest test there; 14 s normally).
+exclude='^regress_recorded$|^consumer_find_package$|^EdgeFit.StraightRowCentimetreAndSubDegree$|^Robots/FollowStraight.TracksTheRowAfterSettling/|^CarLike.MatchesTheClosedLoopEquationWithIdealActuators$|^EdgeTrackerSuite\.|^BenchCli\.QuickReportIsCompleteAndFinite$'
 ctest --test-dir build-asan --output-on-failure -j "$JOBS" -E "$exclude"
 ./scripts/fuzz.sh --time "${FUZZ_CI_SECONDS:-5}"
