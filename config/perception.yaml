@@ -95,3 +95,4 @@ validity:
   max_curvature: 0.1     # 1/m: harder at the robot is no row: invalid (0: no limit)
   consensus_prior_gate: 0.10  # m: while tracking, the gate's quadratic passes this close to the previous edge at the robot (0: no prior)
   consensus_length: 10.0 # m: a vote weighs 1/(1+(x/L)^2), x along the robot: near trunks outvote far weeds (0: equal)
+  consensus_max_curvature: 0.06  # 1/m: |2c| of the gate's quadratic at most (1.2x the tightest row, R 20 m; 0: 1/chain_min_radius)

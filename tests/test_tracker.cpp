@@ -120,11 +120,19 @@ TEST(EdgeTrackerSuite, CurvedRowWithinLooseBounds) {
 // <= 1 deg is the README's target, not met yet (5.4 cm, 1.9 deg); this
 // bound (twice the target) keeps what the consensus prior bought (12 cm
 // without it).
+// The S-curve's arcs are R 20 m, the tightest row expected. With the
+// consensus quadratic bounded at exactly that curvature (0.05 1/m), noise
+// bending it a little further cut the row's own trunks: 4.97 cm / 1.91 deg;
+// with the 1.2x margin 3.58 cm / 1.36 deg (README).
 TEST(EdgeTrackerSuite, SCurveWithinLooseBounds) {
-  const Errors e = run(suite_entry("scurve-2d"), ep::Method::EdgeTrack);
+  const Recorded rec = suite_entry("scurve-2d");
+  const Errors e = run(rec, ep::Method::EdgeTrack);
   EXPECT_GE(e.valid_fraction, 0.96);
   EXPECT_LE(e.rms_y, 0.06);
   EXPECT_LE(e.rms_theta, ec::deg2rad(2.0));
+  ep::TrackerConfig at_the_row;
+  at_the_row.validity.consensus_max_curvature = 0.05;
+  EXPECT_GT(run(rec, ep::Method::EdgeTrack, at_the_row).rms_y, 1.2 * e.rms_y);
 }
 
 // A 3D LiDAR on the suite's vineyard slope (8 % x 4 %, 5 cm roughness,

@@ -46,6 +46,7 @@ TEST(TrackerConfig, ShippedFileEqualsTheDefaults) {
   EXPECT_DOUBLE_EQ(c.validity.consensus_length, d.validity.consensus_length);
   EXPECT_DOUBLE_EQ(c.validity.max_curvature, d.validity.max_curvature);
   EXPECT_DOUBLE_EQ(c.validity.consensus_prior_gate, d.validity.consensus_prior_gate);
+  EXPECT_DOUBLE_EQ(c.validity.consensus_max_curvature, d.validity.consensus_max_curvature);
 }
 
 // The indoor profile is the shipped file with its documented changes.
@@ -88,6 +89,8 @@ TEST(TrackerConfig, ErrorsNameTheField) {
   EXPECT_THAT(error_of("validity: {consensus_length: -1}\n"), HasSubstr("validity.consensus_length"));
   EXPECT_THAT(error_of("validity: {max_curvature: -0.1}\n"), HasSubstr("validity.max_curvature"));
   EXPECT_THAT(error_of("validity: {consensus_prior_gate: -1}\n"), HasSubstr("validity.consensus_prior_gate"));
+  EXPECT_THAT(error_of("validity: {consensus_max_curvature: -0.1}\n"),
+              HasSubstr("validity.consensus_max_curvature"));
   EXPECT_THAT(error_of("accumulate: maybe\n"), HasSubstr("p.yaml:1: accumulate: expected true or false"));
   EXPECT_THAT(error_of("cluster: {min_points: 1e12}\n"), HasSubstr("cluster.min_points: out of the integer range"));
   EXPECT_THAT(error_of("model: {canopy_robust_max_radius: 0}\n"), HasSubstr("model.canopy_robust_max_radius"));

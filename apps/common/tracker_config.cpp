@@ -217,6 +217,7 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
                   {"consensus_length", &Validity::consensus_length},
                   {"max_curvature", &Validity::max_curvature},
                   {"consensus_prior_gate", &Validity::consensus_prior_gate},
+                  {"consensus_max_curvature", &Validity::consensus_max_curvature},
                   {"outlier_min", &Validity::outlier_min},
                   {"min_points", &Validity::min_points},
                   {"front_margin", &Validity::front_margin},
@@ -228,6 +229,8 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
             "must be >= 0 (0: no limit)");
     require(r, v, "validity.consensus_length", c.validity.consensus_length >= 0.0,
             "must be >= 0 (0: equal votes)");
+    require(r, v, "validity.consensus_max_curvature", c.validity.consensus_max_curvature >= 0.0,
+            "must be >= 0 (0: 1 / selection.chain_min_radius)");
   }
   return c;
 }

@@ -556,7 +556,9 @@ EdgeEstimate EdgeTracker::process(const ScanInput& in) {
     // No tighter than the tightest row the chaining expects: a looser
     // quadratic bends to a weed beside the row and drops the trunk next to it.
     const double r_min = config_.selection.chain_min_radius;
-    const double max_curvature = r_min > 0.0 ? 1.0 / r_min : 0.1;
+    const double max_curvature = config_.validity.consensus_max_curvature > 0.0 ? config_.validity.consensus_max_curvature
+                                 : r_min > 0.0                                   ? 1.0 / r_min
+                                                                                 : 0.1;
     // While tracking, the row beside the robot moves a few cm per scan: a
     // quadratic that puts it further than the gate from the previous Γ
     // there is a weed's, not the row's.

@@ -65,6 +65,12 @@ struct ValidityConfig {
   // when none of the quadratics that do holds half the votes, the gate runs
   // without it (0: no prior).
   double consensus_prior_gate = 0.10;
+  // 1/m: the consensus quadratic curves at most this much (|2c|); 0: from
+  // selection.chain_min_radius (1/R, or 0.1 when that is 0). 1.2x the
+  // tightest row of the suite (R 20 m): a bound at that row's own curvature
+  // (0.05) cut its trunks whenever noise bent the quadratic a little further
+  // (scurve-2d 4.97 -> 3.58 cm, rows-scurve seed 3 20.5 -> 2.2 cm; README).
+  double consensus_max_curvature = 0.06;
   // 1/m: an edge curving harder than this at the robot is not a tree row
   // (twice the tightest row of the suite, R 20 m): with three or four edge
   // points left, one weed bends the spline that far (0: no limit; the indoor
