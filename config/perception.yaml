@@ -91,8 +91,10 @@ validity:
   back_margin: 4.0       # m before the first one
   max_rms: 0.25          # m
   outlier_min: 0.12      # m
-  consensus_threshold: 0.10  # m; 0 disables the quadratic consensus gate
+  consensus_threshold: 0.06  # m beside the robot; 0 disables the quadratic consensus gate
+  consensus_threshold_growth: 0.0005  # m per m^2: the threshold grows by this times x^2 along the robot (+5 cm at 10 m)
   max_curvature: 0.1     # 1/m: harder at the robot is no row: invalid (0: no limit)
   consensus_prior_gate: 0.10  # m: while tracking, the gate's quadratic passes this close to the previous edge at the robot (0: no prior)
-  consensus_length: 10.0 # m: a vote weighs 1/(1+(x/L)^2), x along the robot: near trunks outvote far weeds (0: equal)
+  consensus_prior_angle: 0.1  # rad: ...and turns by at most this from it there (0: no angle gate)
+  consensus_length: 5.0  # m: a vote weighs 1/(1+(x/L)^2), x along the robot: near trunks outvote far weeds (0: equal)
   consensus_max_curvature: 0.06  # 1/m: |2c| of the gate's quadratic at most (1.2x the tightest row, R 20 m; 0: 1/chain_min_radius)

@@ -90,6 +90,23 @@ TEST(Follow, StopsAtTheEndOfTheRow) {
   EXPECT_LT(last.odom.x - last_accepted_x, c.safety.coast_distance + 1.5);
 }
 
+// rows-arc seed 3 ends in weeds: near the end, with few trunks left, a
+// weed's quadratic turned the edge by 10 deg in one scan, the 4WS followed
+// it and left the row by 25 cm (e_y RMS 5.9 cm, over the 5 cm of curved
+// rows). The consensus' angle gate against the previous edge keeps it.
+TEST(Follow, AWeedNearTheRowEndDoesNotTurnTheEdge) {
+  FollowConfig c = short_follow("rows-arc", control::RobotKind::FourWheelSteering, 40.0);
+  const auto log = run_follow(c);
+  expect_finite_commands(log);
+  const double settling = control::settling_from_gain(c.robot.controller.gains.k_y);
+  const FollowSummary gated = summarize(log, settling);
+  EXPECT_LT(gated.rms_ey, 0.04);
+  EXPECT_LT(gated.max_ey, 0.10);
+  c.tracker.validity.consensus_prior_angle = 0.0;
+  const FollowSummary ungated = summarize(run_follow(c), settling);
+  EXPECT_GT(ungated.max_ey, 2.0 * gated.max_ey);
+}
+
 TEST(Follow, RejectsAYdWhoseSignDisagreesWithTheWorld) {
   FollowConfig c = short_follow("rows-straight", control::RobotKind::SkidSteer, 12.0);
   c.y_d = +1.5;  // rows-straight follows a row on the left: y_d < 0

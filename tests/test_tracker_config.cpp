@@ -47,6 +47,8 @@ TEST(TrackerConfig, ShippedFileEqualsTheDefaults) {
   EXPECT_DOUBLE_EQ(c.validity.max_curvature, d.validity.max_curvature);
   EXPECT_DOUBLE_EQ(c.validity.consensus_prior_gate, d.validity.consensus_prior_gate);
   EXPECT_DOUBLE_EQ(c.validity.consensus_max_curvature, d.validity.consensus_max_curvature);
+  EXPECT_DOUBLE_EQ(c.validity.consensus_threshold_growth, d.validity.consensus_threshold_growth);
+  EXPECT_DOUBLE_EQ(c.validity.consensus_prior_angle, d.validity.consensus_prior_angle);
 }
 
 // The indoor profile is the shipped file with its documented changes.
@@ -89,6 +91,9 @@ TEST(TrackerConfig, ErrorsNameTheField) {
   EXPECT_THAT(error_of("validity: {consensus_length: -1}\n"), HasSubstr("validity.consensus_length"));
   EXPECT_THAT(error_of("validity: {max_curvature: -0.1}\n"), HasSubstr("validity.max_curvature"));
   EXPECT_THAT(error_of("validity: {consensus_prior_gate: -1}\n"), HasSubstr("validity.consensus_prior_gate"));
+  EXPECT_THAT(error_of("validity: {consensus_prior_angle: -0.1}\n"), HasSubstr("validity.consensus_prior_angle"));
+  EXPECT_THAT(error_of("validity: {consensus_threshold_growth: -0.001}\n"),
+              HasSubstr("validity.consensus_threshold_growth"));
   EXPECT_THAT(error_of("validity: {consensus_max_curvature: -0.1}\n"),
               HasSubstr("validity.consensus_max_curvature"));
   EXPECT_THAT(error_of("accumulate: maybe\n"), HasSubstr("p.yaml:1: accumulate: expected true or false"));

@@ -214,9 +214,11 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
   if (const YAML::Node v = root["validity"]) {
     read_section(r, v, "validity", c.validity,
                  {{"consensus_threshold", &Validity::consensus_threshold},
+                  {"consensus_threshold_growth", &Validity::consensus_threshold_growth},
                   {"consensus_length", &Validity::consensus_length},
                   {"max_curvature", &Validity::max_curvature},
                   {"consensus_prior_gate", &Validity::consensus_prior_gate},
+                  {"consensus_prior_angle", &Validity::consensus_prior_angle},
                   {"consensus_max_curvature", &Validity::consensus_max_curvature},
                   {"outlier_min", &Validity::outlier_min},
                   {"min_points", &Validity::min_points},
@@ -229,6 +231,10 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
             "must be >= 0 (0: no limit)");
     require(r, v, "validity.consensus_length", c.validity.consensus_length >= 0.0,
             "must be >= 0 (0: equal votes)");
+    require(r, v, "validity.consensus_threshold_growth", c.validity.consensus_threshold_growth >= 0.0,
+            "must be >= 0 (0: the same threshold everywhere)");
+    require(r, v, "validity.consensus_prior_angle", c.validity.consensus_prior_angle >= 0.0,
+            "must be >= 0 (0: no angle gate)");
     require(r, v, "validity.consensus_max_curvature", c.validity.consensus_max_curvature >= 0.0,
             "must be >= 0 (0: 1 / selection.chain_min_radius)");
   }

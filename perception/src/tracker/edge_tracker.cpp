@@ -86,17 +86,29 @@ Eigen::Vector2d to_robot(const Eigen::Vector2d& p, const data::Pose2& robot) {
   return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
 }
 
+// How far off the consensus quadratic a point may lie, x metres along the
+// robot: tight beside it, where a weed 20-30 cm off the row must fall
+// outside, wider far along, where a quadratic no longer follows an S-curve
+// and a small heading error has moved the far trunks.
+struct ConsensusGate {
+  double threshold = 0.0;  // m at the robot...
+  double growth = 0.0;     // ...plus this times x^2 (m per m^2)
+  double at(double x) const { return threshold + growth * x * x; }
+};
+
 // Robust gate before any least-squares fit: the largest set of edge points
-// within `threshold` of one quadratic y = a + b x + c x^2 in the robot frame
+// within the gate of one quadratic y = a + b x + c x^2 in the robot frame
 // (|2c| <= max_curvature), found by trying every triple (few points: cheap
 // and deterministic). Weeds and branch tips beside the row, which a
 // least-squares curve would bend towards, fall outside. A quadratic, so that
 // a curved row keeps all its trunks. Votes weigh 1/(1 + (x/length)^2)
 // (length > 0): of two sets of the same size, the one with the trunks beside
 // the robot wins (the set of far weeds used to win such ties on cost).
+
 std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector2d>& pts, const data::Pose2& robot,
-                                                 double threshold, double max_curvature, double length,
-                                                 const Eigen::Vector2d* prior = nullptr, double prior_gate = 0.0) {
+                                                 const ConsensusGate& gate, double max_curvature, double length,
+                                                 const Eigen::Vector2d* prior = nullptr, double prior_gate = 0.0,
+                                                 double prior_heading = 0.0, double prior_angle = 0.0) {
   const std::size_t n = pts.size();
   if (n < 4 || n > 40) return pts;
   std::vector<Eigen::Vector2d> r(n);
@@ -128,7 +140,7 @@ std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector
         for (std::size_t m = 0; m < n; ++m) {
           const Eigen::Vector2d& p = r[m];
           const double e = std::abs(p.y() - (q(0) + q(1) * p.x() + q(2) * p.x() * p.x()));
-          if (e <= threshold) {
+          if (e <= gate.at(p.x())) {
             votes += vote[m];
             cost += e;
           }
@@ -136,7 +148,11 @@ std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector
         any.offer(votes, cost, q);
         if (prior) {
           const double x = prior->x();
-          if (std::abs(q(0) + q(1) * x + q(2) * x * x - prior->y()) <= prior_gate) with_prior.offer(votes, cost, q);
+          const bool turned =
+              prior_angle > 0.0 && std::abs(std::atan(q(1) + 2.0 * q(2) * x) - prior_heading) > prior_angle;
+          if (!turned && std::abs(q(0) + q(1) * x + q(2) * x * x - prior->y()) <= prior_gate) {
+            with_prior.offer(votes, cost, q);
+          }
         }
       }
     }
@@ -149,7 +165,7 @@ std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector
   std::vector<Eigen::Vector2d> out;
   for (std::size_t i = 0; i < n; ++i) {
     const double x = r[i].x();
-    if (std::abs(r[i].y() - (best->q(0) + best->q(1) * x + best->q(2) * x * x)) <= threshold) out.push_back(pts[i]);
+    if (std::abs(r[i].y() - (best->q(0) + best->q(1) * x + best->q(2) * x * x)) <= gate.at(x)) out.push_back(pts[i]);
   }
   return out;
 }
@@ -559,18 +575,25 @@ EdgeEstimate EdgeTracker::process(const ScanInput& in) {
     const double max_curvature = config_.validity.consensus_max_curvature > 0.0 ? config_.validity.consensus_max_curvature
                                  : r_min > 0.0                                   ? 1.0 / r_min
                                                                                  : 0.1;
-    // While tracking, the row beside the robot moves a few cm per scan: a
-    // quadratic that puts it further than the gate from the previous Γ
-    // there is a weed's, not the row's.
+    // While tracking, the row beside the robot moves a few cm and a fraction
+    // of a degree per scan: a quadratic that puts it further than the gate
+    // from the previous Γ there, or turns it by more than the angle, is a
+    // weed's, not the row's.
     std::optional<Eigen::Vector2d> prior_at;  // robot frame
+    double prior_heading = 0.0;               // robot frame
     const bool same_side = (last_y_ > 0.0) == (in.side == control::Side::Right);
     const double pg = config_.validity.consensus_prior_gate;
     if (tracking_ && same_side && pg > 0.0) {
       const auto foot = last_curve_.project({robot.x, robot.y, robot.yaw});
-      if (foot.inside) prior_at = to_robot(foot.foot, robot);
+      if (foot.inside) {
+        prior_at = to_robot(foot.foot, robot);
+        prior_heading = std::remainder(last_curve_.heading(foot.state.s) - robot.yaw, 2.0 * M_PI);
+      }
     }
-    auto consensus = quadratic_consensus(out.edge_points, robot, config_.validity.consensus_threshold, max_curvature,
-                                         config_.validity.consensus_length, prior_at ? &*prior_at : nullptr, pg);
+    const ConsensusGate gate{config_.validity.consensus_threshold, config_.validity.consensus_threshold_growth};
+    auto consensus = quadratic_consensus(out.edge_points, robot, gate, max_curvature,
+                                         config_.validity.consensus_length, prior_at ? &*prior_at : nullptr, pg,
+                                         prior_heading, config_.validity.consensus_prior_angle);
     if (static_cast<int>(consensus.size()) >= config_.validity.min_points) out.edge_points = std::move(consensus);
   }
   EdgeFit f = fit(out.edge_points, robot);

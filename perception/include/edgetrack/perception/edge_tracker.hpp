@@ -51,20 +51,32 @@ struct ValidityConfig {
   double back_margin = 4.0;     // m it may be before the first one
   double max_rms = 0.25;        // m, residual above which the fit is rejected
   double outlier_min = 0.12;    // m: edge points farther than max(this, 3 MAD) off the fit are dropped
-  // m: edge points farther than this from the best quadratic through them
-  // (a consensus over all triples, |2c| <= 1/selection.chain_min_radius, or
-  // 0.1 1/m when that is 0) are dropped before the
-  // fit; 0 disables. Cost ~ n^4 for n edge points (n <= 40).
-  double consensus_threshold = 0.10;
+  // m: edge points farther than this (beside the robot) from the best
+  // quadratic through them (a consensus over all triples, |2c| <=
+  // consensus_max_curvature) are dropped before the fit; 0 disables.
+  // Cost ~ n^4 for n edge points (n <= 40).
+  double consensus_threshold = 0.06;
+  // m per m^2: the threshold grows by this times x^2, x along the robot
+  // (0.0005: +5 cm at 10 m). 0.06 flat cut the far trunks of an S-curve;
+  // 0.10 flat let a weed 20-30 cm beside the first trunks in (straight-2d
+  // 2.35 -> 1.27 cm; README, docs/perception.md).
+  double consensus_threshold_growth = 0.0005;
   // m: each point's vote in that consensus weighs 1/(1 + (x/L)^2), x its
   // distance along the robot: the trunks beside the robot, which set y,
-  // outvote weeds and branch tips far ahead (0: every vote counts 1).
-  double consensus_length = 10.0;
+  // outvote weeds and branch tips far ahead (0: every vote counts 1). 5 m
+  // with the tight gate above (10 m: scurve-2d 5.20 vs 2.99 cm, the near
+  // part of an S-curve is what the robot needs).
+  double consensus_length = 5.0;
   // m: while tracking, the consensus quadratic must pass this close to the
   // previous Γ beside the robot (a weed's quadratic jumps tens of cm there);
   // when none of the quadratics that do holds half the votes, the gate runs
   // without it (0: no prior).
   double consensus_prior_gate = 0.10;
+  // rad: ...and its heading there within this of the previous Γ's (0: no
+  // angle gate). Near a row end, with few trunks left, a weed's quadratic
+  // turned Γ by 10 deg in one scan and the robot followed it (closed loop,
+  // rows-arc seed 3, 4WS: e_y RMS 5.9 -> 2.4 cm).
+  double consensus_prior_angle = 0.1;
   // 1/m: the consensus quadratic curves at most this much (|2c|); 0: from
   // selection.chain_min_radius (1/R, or 0.1 when that is 0). 1.2x the
   // tightest row of the suite (R 20 m): a bound at that row's own curvature
