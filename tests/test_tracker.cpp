@@ -123,7 +123,8 @@ TEST(EdgeTrackerSuite, CurvedRowWithinLooseBounds) {
 // The S-curve's arcs are R 20 m, the tightest row expected. With the
 // consensus quadratic bounded at exactly that curvature (0.05 1/m), noise
 // bending it a little further cut the row's own trunks: 4.97 cm / 1.91 deg;
-// with the 1.2x margin 3.58 cm / 1.36 deg (README).
+// with the 1.2x margin 3.58 cm / 1.36 deg, and 2.97 cm / 1.09 deg with
+// today's whole gate (README).
 TEST(EdgeTrackerSuite, SCurveWithinLooseBounds) {
   const Recorded rec = suite_entry("scurve-2d");
   const Errors e = run(rec, ep::Method::EdgeTrack);
