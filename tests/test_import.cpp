@@ -594,6 +594,36 @@ TEST(ImportBag, HugeArrayLengthsAreErrorsNotAllocations) {
               HasSubstr("scan.bag: topic /scan, message 0: corrupt sensor_msgs/LaserScan: field 'ranges' needs"));
 }
 
+// The decoder only knows the compiled-in layout: a message of another
+// definition (a different md5 under the same type name, e.g. a custom
+// sensor_msgs fork) is refused before its bytes are decoded as one.
+TEST(ImportBag, AMessageOfAnotherDefinitionIsNotTheExpectedType) {
+  const fs::path dir = temp_dir("md5");
+  const fs::path good = dir / "scan.bag";
+  {
+    rosbag::Bag bag(good.string(), rosbag::bagmode::Write);
+    bag.write("/scan", ros::Time(1.0), laser(1.0, {1.0f, 2.0f}));
+  }
+  EXPECT_NO_THROW(im::import_recording(good.string(), (dir / "o1").string(), {}));
+  std::ifstream in(good, std::ios::binary);
+  std::string b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string md5 = ros::message_traits::MD5Sum<sensor_msgs::LaserScan>::value();
+  std::string other = md5;
+  other[0] = other[0] == '0' ? '1' : '0';
+  int replaced = 0;
+  for (std::size_t at = b.find(md5); at != std::string::npos; at = b.find(md5, at)) {
+    b.replace(at, md5.size(), other);
+    ++replaced;
+  }
+  EXPECT_GT(replaced, 0);  // the connection records carry it
+  const fs::path patched = dir / "other.bag";
+  std::ofstream(patched, std::ios::binary).write(b.data(), static_cast<std::streamsize>(b.size()));
+  EXPECT_THAT(error_of([&] { im::import_recording(patched.string(), (dir / "o2").string(), {}); }),
+              HasSubstr("other.bag: topic /scan, message 0: is sensor_msgs/LaserScan (md5 " + other +
+                        "), not the expected type"));
+  EXPECT_FALSE(fs::exists(dir / "o2"));
+}
+
 // --- the real recordings -----------------------------------------------------
 
 TEST(ImportReal, ScansDemoBagFrontScanWithoutOdometry) {

@@ -2,6 +2,7 @@
 // headers. Two passes over the bag: the odometry first (small), then the
 // scans, streamed to the sink one by one.
 #include <nav_msgs/Odometry.h>
+#include <ros/serialization.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/LaserScan.h>
@@ -9,12 +10,14 @@
 #include <tf2_msgs/TFMessage.h>
 
 #include <Eigen/Geometry>
+#include <boost/make_shared.hpp>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <optional>
 #include <set>
+#include <vector>
 
 #include "bag_check.hpp"
 #include "message_check.hpp"
@@ -93,34 +96,39 @@ constexpr MessageKind kind_of<nav_msgs::Odometry>() { return MessageKind::Odomet
 template <>
 constexpr MessageKind kind_of<tf2_msgs::TFMessage>() { return MessageKind::TFMessage; }
 
-// Turns any exception from rosbag/roscpp_serialization into an ImportError
-// naming the message (a truncated or corrupt message overruns its stream).
+// Reads a message's bytes once, checks them and decodes that buffer, as
+// rosbag's MessageInstance::instantiate decodes its own copy (its
+// PreDeserialize hook, which fills a __connection_header, is a no-op for
+// these four types: none has one; the frame ids are in the messages). Any
+// exception from rosbag/roscpp_serialization becomes an ImportError naming
+// the message (a truncated or corrupt message overruns its stream).
 template <typename T>
 boost::shared_ptr<T> instantiate(const rosbag::MessageInstance& m, const std::string& w) {
+  // Another definition (name or md5) would be misread: the decoder only
+  // knows T's layout.
+  if (!m.isType<T>())
+    throw ImportError(w + ": is " + m.getDataType() + " (md5 " + m.getMD5Sum() +
+                      "), not the expected type");
   // The decoder trusts array length prefixes (message_check.hpp): check them
-  // first, for a message of the expected definition (name and md5; another
-  // one gets the "not the expected type" error below).
-  if (m.isType<T>()) {
-    std::string bad;
-    try {
-      std::vector<std::uint8_t> bytes(m.size());
-      ros::serialization::OStream out(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
-      m.write(out);
-      bad = check_message(kind_of<T>(), bytes.data(), bytes.size());
-    } catch (const std::exception& e) {
-      throw ImportError(w + ": cannot read " + m.getDataType() + ": " + e.what());
-    }
-    if (!bad.empty()) throw ImportError(w + ": corrupt " + m.getDataType() + ": " + bad);
-  }
-  boost::shared_ptr<T> msg;
+  // first.
+  std::vector<std::uint8_t> bytes;
+  std::string bad;
   try {
-    msg = m.instantiate<T>();
+    bytes.resize(m.size());
+    ros::serialization::OStream out(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
+    m.write(out);
+    bad = check_message(kind_of<T>(), bytes.data(), bytes.size());
+  } catch (const std::exception& e) {
+    throw ImportError(w + ": cannot read " + m.getDataType() + ": " + e.what());
+  }
+  if (!bad.empty()) throw ImportError(w + ": corrupt " + m.getDataType() + ": " + bad);
+  auto msg = boost::make_shared<T>();
+  try {
+    ros::serialization::IStream in(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
+    ros::serialization::deserialize(in, *msg);
   } catch (const std::exception& e) {
     throw ImportError(w + ": cannot deserialise " + m.getDataType() + ": " + e.what());
   }
-  if (!msg)
-    throw ImportError(w + ": is " + m.getDataType() + " (md5 " + m.getMD5Sum() +
-                      "), not the expected type");
   return msg;
 }
 
