@@ -51,7 +51,7 @@ class RansacMemo {
     bool ok = false;
     std::vector<float> values;
     std::vector<int> indices;
-    std::vector<double> circle;  // robust_kasa: centre x, y, radius
+    std::vector<double> circle;  // robust_kasa: centre x, y, radius (always a fit: `ok` unused)
   };
   const Result* find(const std::string& key) {
     if (auto it = current_.find(key); it != current_.end()) return &it->second;
@@ -133,10 +133,13 @@ bool kasa_circle(const std::vector<Eigen::Vector2d>& pts, Eigen::Vector2d& centr
 // scales. A canopy disc cut by the scan plane is a ring of hits around its
 // trunk; a weed beside it merged into the cluster lies off that ring and
 // pulled the plain fit's centre by up to 10 cm (rows-straight). Starts from
-// and falls back to the plain fit.
-bool robust_kasa_uncached(const std::vector<Eigen::Vector2d>& pts, int iterations, double min_scale,
+// and falls back to the plain fit (`plain_centre`, `plain_radius`: the
+// caller's kasa_circle of the same points).
+void robust_kasa_uncached(const std::vector<Eigen::Vector2d>& pts, int iterations, double min_scale,
+                          const Eigen::Vector2d& plain_centre, double plain_radius,
                           Eigen::Vector2d& centre, double& radius) {
-  if (!kasa_circle(pts, centre, radius)) return false;
+  centre = plain_centre;
+  radius = plain_radius;
   std::vector<double> w(pts.size()), res(pts.size()), abs_res(pts.size());
   for (int it = 0; it < iterations; ++it) {
     for (std::size_t i = 0; i < pts.size(); ++i) {
@@ -156,25 +159,25 @@ bool robust_kasa_uncached(const std::vector<Eigen::Vector2d>& pts, int iteration
     centre = c;
     radius = r;
   }
-  return true;
 }
 
 // Memoised like the RANSAC fits (a blob behind the robot keeps its points
-// scan after scan): exact reuse, not an approximation.
-bool robust_kasa_circle(const std::vector<Eigen::Vector2d>& pts, int iterations, double min_scale,
+// scan after scan): exact reuse, not an approximation. The plain fit it
+// starts from is a function of the points, so the points stay the key.
+void robust_kasa_circle(const std::vector<Eigen::Vector2d>& pts, int iterations, double min_scale,
+                        const Eigen::Vector2d& plain_centre, double plain_radius,
                         Eigen::Vector2d& centre, double& radius) {
   const double params[4] = {-1.0, static_cast<double>(iterations), min_scale, 0.0};
   const std::string key = memo_key(params, pts);
   const RansacMemo::Result* r = memo().find(key);
   if (!r) {
     RansacMemo::Result fresh;
-    fresh.ok = robust_kasa_uncached(pts, iterations, min_scale, centre, radius);
+    robust_kasa_uncached(pts, iterations, min_scale, plain_centre, plain_radius, centre, radius);
     fresh.circle = {centre.x(), centre.y(), radius};
     r = &memo().store(key, std::move(fresh));
   }
   centre = {r->circle[0], r->circle[1]};
   radius = r->circle[2];
-  return r->ok;
 }
 
 // Edge points every `step` m from a to b: a long wall does not outweigh a
@@ -364,11 +367,13 @@ StructureModel fit_structure(const std::vector<Eigen::Vector2d>& cluster, const 
       m.centre = kc;
       Eigen::Vector2d rc;
       double rr = 0.0;
-      if (config.canopy_robust_iterations > 0 && m.radius <= config.canopy_robust_max_radius &&
-          robust_kasa_circle(cluster, config.canopy_robust_iterations, config.circle_threshold, rc, rr) &&
-          rr <= config.canopy_radius_max && behind(rc) && (rc - mean).norm() <= rr + 0.05) {
-        m.centre = rc;
-        m.radius = rr;
+      if (config.canopy_robust_iterations > 0 && m.radius <= config.canopy_robust_max_radius) {
+        robust_kasa_circle(cluster, config.canopy_robust_iterations, config.circle_threshold, kc,
+                           m.radius, rc, rr);
+        if (rr <= config.canopy_radius_max && behind(rc) && (rc - mean).norm() <= rr + 0.05) {
+          m.centre = rc;
+          m.radius = rr;
+        }
       }
     } else {
       // Few points: the centroid pushed away from the sensor by the mean
