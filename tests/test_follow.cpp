@@ -159,6 +159,26 @@ TEST(ControllerSlot, RebuildsForANewOffsetOrSpeedOnly) {
   EXPECT_THROW(slot.for_offset(0.0), std::invalid_argument);  // y_d 0 says no side
 }
 
+// An invalid set point is reported by its first invalid field, on one line
+// (follow and replay print it after "invalid option: "), and the current
+// controller stays.
+TEST(ControllerSlot, AnInvalidOffsetNamesItsFieldAndKeepsTheController) {
+  ControllerSlot slot(data::robot_preset(control::RobotKind::CarLike).controller);
+  slot.for_offset(-1.5);
+  for (const double y_d : {0.0, std::nan("")}) {
+    std::string message;
+    try {
+      slot.for_offset(y_d);
+    } catch (const std::invalid_argument& e) {
+      message = e.what();
+    }
+    EXPECT_EQ(message.rfind("y_d must ", 0), 0U) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    EXPECT_TRUE(slot.has_offset(-1.5)) << y_d;
+    EXPECT_DOUBLE_EQ(slot.at_speed(0.5).config().y_d, -1.5) << y_d;
+  }
+}
+
 // The same set point keeps the controller and its memory of the previous
 // command (the steering rate limit goes on from it); a new one starts from
 // the measured actuators.

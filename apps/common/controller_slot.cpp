@@ -1,14 +1,27 @@
 #include "common/controller_slot.hpp"
 
+#include <optional>
 #include <stdexcept>
+#include <utility>
 
 namespace edgetrack::apps {
 
+// The Controller validates its configuration itself. It is built aside, so
+// an invalid configuration leaves the current controller as it was.
 control::Controller& ControllerSlot::build(control::ControllerConfig cc) {
-  const auto errors = control::validate(cc);
-  if (!errors.empty()) throw std::invalid_argument(errors.front());
+  std::optional<control::Controller> next;
+  try {
+    next.emplace(cc);
+  } catch (const std::invalid_argument&) {
+    // The constructor lists every invalid field; the slot reports the first,
+    // on one line (validate() runs again on this failure only).
+    const auto errors = control::validate(cc);
+    if (errors.empty()) throw;
+    throw std::invalid_argument(errors.front());
+  }
+  controller_ = std::move(next);
   y_d_ = cc.y_d;
-  return controller_.emplace(cc);
+  return *controller_;
 }
 
 control::Controller& ControllerSlot::for_offset(double y_d) {
