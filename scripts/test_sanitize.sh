@@ -30,6 +30,9 @@ source ./scripts/sanitizer_env.sh
 # And EdgeTrackerSuite.*: two full 40 m suite runs (accuracy, not memory; a minute under ASan).
 # And BenchCli.QuickReportIsCompleteAndFinite: `bench --quick` re-runs code the
 # other tests cover (60 s under ASan, the slowest test there; 14 s normally).
-exclude='^regress_recorded$|^consumer_find_package$|^EdgeFit.StraightRowCentimetreAndSubDegree$|^Robots/FollowStraight.TracksTheRowAfterSettling/|^CarLike.MatchesTheClosedLoopEquationWithIdealActuators$|^EdgeTrackerSuite\.|^BenchCli\.QuickReportIsCompleteAndFinite$'
+# And Follow.AWeedNearTheRowEndDoesNotTurnTheEdge: two 40 m closed loops whose
+# episode (a weed at a row end) depends on the compiler's rounding, like the
+# accuracy tests above (~40 s under ASan).
+exclude='^regress_recorded$|^consumer_find_package$|^EdgeFit.StraightRowCentimetreAndSubDegree$|^Robots/FollowStraight.TracksTheRowAfterSettling/|^CarLike.MatchesTheClosedLoopEquationWithIdealActuators$|^EdgeTrackerSuite\.|^BenchCli\.QuickReportIsCompleteAndFinite$|^Follow\.AWeedNearTheRowEndDoesNotTurnTheEdge$'
 ctest --test-dir build-asan --output-on-failure -j "$JOBS" -E "$exclude"
 ./scripts/fuzz.sh --time "${FUZZ_CI_SECONDS:-5}"

@@ -93,7 +93,10 @@ TEST(Follow, StopsAtTheEndOfTheRow) {
 // rows-arc seed 3 ends in weeds: near the end, with few trunks left, a
 // weed's quadratic turned the edge by 10 deg in one scan, the 4WS followed
 // it and left the row by 25 cm (e_y RMS 5.9 cm, over the 5 cm of curved
-// rows). The consensus' angle gate against the previous edge keeps it.
+// rows). The consensus' angle gate against the previous edge keeps it in
+// this (GCC -O3) build. Not under clang -O1 (the sanitizer build, which
+// leaves this test out): there the same run still follows weeds past the
+// row end, 19.7 cm off (README: "what is left").
 TEST(Follow, AWeedNearTheRowEndDoesNotTurnTheEdge) {
   FollowConfig c = short_follow("rows-arc", control::RobotKind::FourWheelSteering, 40.0);
   const auto log = run_follow(c);

@@ -117,14 +117,12 @@ TEST(EdgeTrackerSuite, CurvedRowWithinLooseBounds) {
 }
 
 // The suite's scurve-2d (R 20 m left then right): y RMS <= 3 cm, theta RMS
-// <= 1 deg is the README's target, not met yet (5.4 cm, 1.9 deg); this
-// bound (twice the target) keeps what the consensus prior bought (12 cm
-// without it).
+// <= 1 deg is the README's target; this bound is twice it.
 // The S-curve's arcs are R 20 m, the tightest row expected. With the
 // consensus quadratic bounded at exactly that curvature (0.05 1/m), noise
 // bending it a little further cut the row's own trunks: 4.97 cm / 1.91 deg;
-// with the 1.2x margin 3.58 cm / 1.36 deg, and 2.97 cm / 1.09 deg with
-// today's whole gate (README).
+// with the 1.2x margin 3.58 cm / 1.36 deg. With today's whole gate: 2.97 cm
+// / 1.09 deg, and 4.29 cm / 1.83 deg with the bound at 0.05 (README).
 TEST(EdgeTrackerSuite, SCurveWithinLooseBounds) {
   const Recorded rec = suite_entry("scurve-2d");
   const Errors e = run(rec, ep::Method::EdgeTrack);

@@ -92,6 +92,7 @@ TEST(TrackerConfig, ErrorsNameTheField) {
   EXPECT_THAT(error_of("validity: {max_curvature: -0.1}\n"), HasSubstr("validity.max_curvature"));
   EXPECT_THAT(error_of("validity: {consensus_prior_gate: -1}\n"), HasSubstr("validity.consensus_prior_gate"));
   EXPECT_THAT(error_of("validity: {consensus_prior_angle: -0.1}\n"), HasSubstr("validity.consensus_prior_angle"));
+  EXPECT_THAT(error_of("validity: {consensus_threshold: -0.1}\n"), HasSubstr("validity.consensus_threshold"));
   EXPECT_THAT(error_of("validity: {consensus_threshold_growth: -0.001}\n"),
               HasSubstr("validity.consensus_threshold_growth"));
   EXPECT_THAT(error_of("validity: {consensus_max_curvature: -0.1}\n"),

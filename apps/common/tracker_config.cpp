@@ -225,6 +225,8 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
                   {"front_margin", &Validity::front_margin},
                   {"back_margin", &Validity::back_margin},
                   {"max_rms", &Validity::max_rms}});
+    require(r, v, "validity.consensus_threshold", c.validity.consensus_threshold >= 0.0,
+            "must be >= 0 (0: no consensus gate)");
     require(r, v, "validity.consensus_prior_gate", c.validity.consensus_prior_gate >= 0.0,
             "must be >= 0 (0: no prior)");
     require(r, v, "validity.max_curvature", c.validity.max_curvature >= 0.0,

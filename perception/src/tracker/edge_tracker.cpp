@@ -96,6 +96,24 @@ struct ConsensusGate {
   double at(double x) const { return threshold + growth * x * x; }
 };
 
+// y = q0 + q1 x + q2 x^2 and its slope.
+double poly2(const Eigen::Vector3d& q, double x) { return q(0) + q(1) * x + q(2) * x * x; }
+double slope2(const Eigen::Vector3d& q, double x) { return q(1) + 2.0 * q(2) * x; }
+
+// While tracking: the previous Γ beside the robot, robot frame. The row
+// there moves a few cm and a fraction of a degree per scan.
+struct ConsensusPrior {
+  Eigen::Vector2d at = Eigen::Vector2d::Zero();
+  double heading = 0.0;  // rad, Γ's direction at `at`
+  double gate = 0.0;     // m: a quadratic passes this close to `at` (0: any)
+  double angle = 0.0;    // rad: and its line turns at most this from `heading` (0: any)
+  bool admits(const Eigen::Vector3d& q) const {
+    if (gate > 0.0 && std::abs(poly2(q, at.x()) - at.y()) > gate) return false;
+    // A line, not a direction: atan is within +-pi/2, Γ may point either way.
+    return angle <= 0.0 || std::abs(std::remainder(std::atan(slope2(q, at.x())) - heading, M_PI)) <= angle;
+  }
+};
+
 // Robust gate before any least-squares fit: the largest set of edge points
 // within the gate of one quadratic y = a + b x + c x^2 in the robot frame
 // (|2c| <= max_curvature), found by trying every triple (few points: cheap
@@ -107,8 +125,7 @@ struct ConsensusGate {
 
 std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector2d>& pts, const data::Pose2& robot,
                                                  const ConsensusGate& gate, double max_curvature, double length,
-                                                 const Eigen::Vector2d* prior = nullptr, double prior_gate = 0.0,
-                                                 double prior_heading = 0.0, double prior_angle = 0.0) {
+                                                 const ConsensusPrior* prior = nullptr) {
   const std::size_t n = pts.size();
   if (n < 4 || n > 40) return pts;
   std::vector<Eigen::Vector2d> r(n);
@@ -139,21 +156,14 @@ std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector
         double votes = 0.0, cost = 0.0;
         for (std::size_t m = 0; m < n; ++m) {
           const Eigen::Vector2d& p = r[m];
-          const double e = std::abs(p.y() - (q(0) + q(1) * p.x() + q(2) * p.x() * p.x()));
+          const double e = std::abs(p.y() - poly2(q, p.x()));
           if (e <= gate.at(p.x())) {
             votes += vote[m];
             cost += e;
           }
         }
         any.offer(votes, cost, q);
-        if (prior) {
-          const double x = prior->x();
-          const bool turned =
-              prior_angle > 0.0 && std::abs(std::atan(q(1) + 2.0 * q(2) * x) - prior_heading) > prior_angle;
-          if (!turned && std::abs(q(0) + q(1) * x + q(2) * x * x - prior->y()) <= prior_gate) {
-            with_prior.offer(votes, cost, q);
-          }
-        }
+        if (prior && prior->admits(q)) with_prior.offer(votes, cost, q);
       }
     }
   }
@@ -165,7 +175,7 @@ std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector
   std::vector<Eigen::Vector2d> out;
   for (std::size_t i = 0; i < n; ++i) {
     const double x = r[i].x();
-    if (std::abs(r[i].y() - (best->q(0) + best->q(1) * x + best->q(2) * x * x)) <= gate.at(x)) out.push_back(pts[i]);
+    if (std::abs(r[i].y() - poly2(best->q, x)) <= gate.at(x)) out.push_back(pts[i]);
   }
   return out;
 }
@@ -200,6 +210,13 @@ EdgeTracker::EdgeTracker(const TrackerConfig& config, const data::Pose3& sensor_
 void EdgeTracker::reset() {
   map_.clear();
   has_last_ = tracking_ = has_s_ = false;
+}
+
+double EdgeTracker::consensus_curvature_limit() const {
+  const double r_min = config_.selection.chain_min_radius;
+  return config_.validity.consensus_max_curvature > 0.0 ? config_.validity.consensus_max_curvature
+         : r_min > 0.0                                   ? 1.0 / r_min
+                                                         : 0.1;
 }
 
 EdgeFit EdgeTracker::fit(const std::vector<Eigen::Vector2d>& points, const data::Pose2& robot) const {
@@ -569,31 +586,22 @@ EdgeEstimate EdgeTracker::process(const ScanInput& in) {
     return out;
   }
   if (config_.validity.consensus_threshold > 0.0) {
-    // No tighter than the tightest row the chaining expects: a looser
-    // quadratic bends to a weed beside the row and drops the trunk next to it.
-    const double r_min = config_.selection.chain_min_radius;
-    const double max_curvature = config_.validity.consensus_max_curvature > 0.0 ? config_.validity.consensus_max_curvature
-                                 : r_min > 0.0                                   ? 1.0 / r_min
-                                                                                 : 0.1;
-    // While tracking, the row beside the robot moves a few cm and a fraction
-    // of a degree per scan: a quadratic that puts it further than the gate
-    // from the previous Γ there, or turns it by more than the angle, is a
-    // weed's, not the row's.
-    std::optional<Eigen::Vector2d> prior_at;  // robot frame
-    double prior_heading = 0.0;               // robot frame
+    // While tracking, a quadratic that puts the row beside the robot further
+    // than the gate from the previous Γ, or turns it by more than the
+    // angle, is a weed's, not the row's.
+    const ValidityConfig& v = config_.validity;
+    std::optional<ConsensusPrior> prior;
     const bool same_side = (last_y_ > 0.0) == (in.side == control::Side::Right);
-    const double pg = config_.validity.consensus_prior_gate;
-    if (tracking_ && same_side && pg > 0.0) {
+    if (tracking_ && same_side && (v.consensus_prior_gate > 0.0 || v.consensus_prior_angle > 0.0)) {
       const auto foot = last_curve_.project({robot.x, robot.y, robot.yaw});
       if (foot.inside) {
-        prior_at = to_robot(foot.foot, robot);
-        prior_heading = std::remainder(last_curve_.heading(foot.state.s) - robot.yaw, 2.0 * M_PI);
+        prior = ConsensusPrior{to_robot(foot.foot, robot),
+                               std::remainder(last_curve_.heading(foot.state.s) - robot.yaw, 2.0 * M_PI),
+                               v.consensus_prior_gate, v.consensus_prior_angle};
       }
     }
-    const ConsensusGate gate{config_.validity.consensus_threshold, config_.validity.consensus_threshold_growth};
-    auto consensus = quadratic_consensus(out.edge_points, robot, gate, max_curvature,
-                                         config_.validity.consensus_length, prior_at ? &*prior_at : nullptr, pg,
-                                         prior_heading, config_.validity.consensus_prior_angle);
+    auto consensus = quadratic_consensus(out.edge_points, robot, {v.consensus_threshold, v.consensus_threshold_growth},
+                                         consensus_curvature_limit(), v.consensus_length, prior ? &*prior : nullptr);
     if (static_cast<int>(consensus.size()) >= config_.validity.min_points) out.edge_points = std::move(consensus);
   }
   EdgeFit f = fit(out.edge_points, robot);

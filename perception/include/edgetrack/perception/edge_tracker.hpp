@@ -59,12 +59,12 @@ struct ValidityConfig {
   // m per m^2: the threshold grows by this times x^2, x along the robot
   // (0.0005: +5 cm at 10 m). 0.06 flat cut the far trunks of an S-curve;
   // 0.10 flat let a weed 20-30 cm beside the first trunks in (straight-2d
-  // 2.35 -> 1.27 cm; README, docs/perception.md).
+  // 2.28 -> 1.27 cm with the other gate changes; README, docs/perception.md).
   double consensus_threshold_growth = 0.0005;
   // m: each point's vote in that consensus weighs 1/(1 + (x/L)^2), x its
   // distance along the robot: the trunks beside the robot, which set y,
   // outvote weeds and branch tips far ahead (0: every vote counts 1). 5 m
-  // with the tight gate above (10 m: scurve-2d 5.20 vs 2.99 cm, the near
+  // with the tight gate above (10 m: scurve-2d 5.20 vs 2.97 cm, the near
   // part of an S-curve is what the robot needs).
   double consensus_length = 5.0;
   // m: while tracking, the consensus quadratic must pass this close to the
@@ -72,8 +72,8 @@ struct ValidityConfig {
   // when none of the quadratics that do holds half the votes, the gate runs
   // without it (0: no prior).
   double consensus_prior_gate = 0.10;
-  // rad: ...and its heading there within this of the previous Γ's (0: no
-  // angle gate). Near a row end, with few trunks left, a weed's quadratic
+  // rad: ...and its line there within this of the previous Γ's (0: no
+  // angle gate; either gate alone also works). Near a row end, with few trunks left, a weed's quadratic
   // turned Γ by 10 deg in one scan and the robot followed it (closed loop,
   // rows-arc seed 3, 4WS: e_y RMS 5.9 -> 2.4 cm).
   double consensus_prior_angle = 0.1;
@@ -204,6 +204,9 @@ class EdgeTracker {
   std::vector<Eigen::Vector2d> select(const std::vector<StructureModel>& models, const data::Pose2& robot,
                                       control::Side side, double y_d) const;
   EdgeFit fit(const std::vector<Eigen::Vector2d>& points, const data::Pose2& robot) const;
+  // 1/m, |2c| of the consensus quadratic at most: consensus_max_curvature,
+  // else 1 / selection.chain_min_radius, else 0.1.
+  double consensus_curvature_limit() const;
 
   TrackerConfig config_;
   data::Pose3 sensor_in_base_;
