@@ -97,6 +97,8 @@ TEST(RobotConfig, ErrorsNameTheFileLineAndField) {
   EXPECT_THAT(error_of("robot: skid\n"), HasSubstr("the file is for 'skid' but 'car' was asked for"));
   EXPECT_THAT(error_of("robot: tank\n"), HasSubstr("unknown robot kind 'tank'"));
   EXPECT_THAT(error_of("y_d: 0\n"), HasSubstr("y_d must not be 0"));
+  EXPECT_THAT(error_of("y_d: -0.005\n"), HasSubstr("y_d must be at least 0.01 m from the structure (got -0.005 m)"));
+  EXPECT_THAT(error_of("y_d: -1e-320\n"), HasSubstr("y_d must be at least 0.01 m from the structure (got -9.99989e-321"));
   EXPECT_THAT(error_of("gains: {k_y: -1\n"), HasSubstr("malformed YAML"));
   EXPECT_THAT(error_of("y_d: 1\n", std::nullopt), HasSubstr("robot: missing"));
 }

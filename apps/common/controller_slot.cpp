@@ -1,6 +1,7 @@
 #include "common/controller_slot.hpp"
 
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 
@@ -37,6 +38,12 @@ control::Controller& ControllerSlot::at_speed(double v) {
   control::ControllerConfig cc = controller_->config();
   cc.v_desired = v;
   return build(cc);
+}
+
+std::string format_offset(double y_d) {
+  std::ostringstream os;
+  os << y_d;
+  return os.str();
 }
 
 }  // namespace edgetrack::apps

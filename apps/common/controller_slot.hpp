@@ -4,6 +4,7 @@
 // coasting speed changes v_desired. A rebuild forgets the previous command,
 // so rate limits start again from the measured actuators.
 #include <optional>
+#include <string>
 
 #include "edgetrack/control/controller.hpp"
 
@@ -28,5 +29,8 @@ class ControllerSlot {
   std::optional<control::Controller> controller_;
   double y_d_ = 0.0;
 };
+
+// y_d for a message, as the user typed it ("%g": 1e-320, not 0.000000).
+std::string format_offset(double y_d);
 
 }  // namespace edgetrack::apps

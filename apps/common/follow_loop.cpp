@@ -129,7 +129,7 @@ FollowLoop::FollowLoop(const FollowConfig& config) : impl_(std::make_unique<Impl
   m.world = data::build_world(config.scenario);
   const data::EdgePiece& first = m.world.pieces.front();
   if (config.y_d && (*config.y_d == 0.0 || (*config.y_d > 0.0) != (first.y_d > 0.0))) {
-    throw std::invalid_argument("--y-d " + std::to_string(*config.y_d) + " disagrees with the world's side '" +
+    throw std::invalid_argument("--y-d " + format_offset(*config.y_d) + " disagrees with the world's side '" +
                                 control::to_string(first.side) +
                                 "' (y_d > 0 means the structure is on the right)");
   }

@@ -37,7 +37,7 @@ Replayer::Replayer(const ReplayConfig& config, const data::DatasetMeta& meta) : 
   m.cfg = config;
   m.meta = meta;
   if (config.y_d && (!std::isfinite(*config.y_d) || *config.y_d == 0.0 || (*config.y_d > 0.0) != (meta.y_d > 0.0))) {
-    throw std::invalid_argument("--y-d " + std::to_string(*config.y_d) + " disagrees with the dataset's side '" +
+    throw std::invalid_argument("--y-d " + format_offset(*config.y_d) + " disagrees with the dataset's side '" +
                                 control::to_string(meta.side) + "' (y_d > 0 means the structure is on the right)");
   }
   if (!(config.first_dt > 0.0)) throw std::invalid_argument("first_dt must be > 0");

@@ -50,7 +50,14 @@ const char* to_string(Side side) { return side == Side::Left ? "left" : "right";
 std::vector<std::string> validate(const ControllerConfig& c) {
   Checker k;
   k.finite("y_d", c.y_d);
-  if (c.y_d == 0.0) k.fail("y_d must not be 0: its sign says where the structure is (> 0: right)");
+  if (c.y_d == 0.0) {
+    k.fail("y_d must not be 0: its sign says where the structure is (> 0: right)");
+  } else if (std::abs(c.y_d) < 0.01) {
+    // A denormal y_d (1e-320) passed as "not 0" and printed as 0.000000.
+    std::ostringstream m;
+    m << "y_d must be at least 0.01 m from the structure (got " << c.y_d << " m): the reference point would be on it";
+    k.fail(m.str());
+  }
   k.non_negative("v_desired", c.v_desired);
   k.positive("geometry.wheelbase", c.geometry.wheelbase);
   k.non_negative("geometry.half_track", c.geometry.half_track);
