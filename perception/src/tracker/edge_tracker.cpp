@@ -104,7 +104,7 @@ double slope2(const Eigen::Vector3d& q, double x) { return q(1) + 2.0 * q(2) * x
 // there moves a few cm and a fraction of a degree per scan.
 struct ConsensusPrior {
   Eigen::Vector2d at = Eigen::Vector2d::Zero();
-  double heading = 0.0;  // rad, Γ's direction at `at`
+  double heading = 0.0;  // rad, Γ's direction at `at` (any multiple of 2 pi: compared modulo pi)
   double gate = 0.0;     // m: a quadratic passes this close to `at` (0: any)
   double angle = 0.0;    // rad: and its line turns at most this from `heading` (0: any)
   bool admits(const Eigen::Vector3d& q) const {
@@ -122,7 +122,6 @@ struct ConsensusPrior {
 // a curved row keeps all its trunks. Votes weigh 1/(1 + (x/length)^2)
 // (length > 0): of two sets of the same size, the one with the trunks beside
 // the robot wins (the set of far weeds used to win such ties on cost).
-
 std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector2d>& pts, const data::Pose2& robot,
                                                  const ConsensusGate& gate, double max_curvature, double length,
                                                  const ConsensusPrior* prior = nullptr) {
@@ -130,9 +129,11 @@ std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector
   if (n < 4 || n > 40) return pts;
   std::vector<Eigen::Vector2d> r(n);
   std::vector<double> vote(n, 1.0);
+  std::vector<double> limit(n);  // the gate at each point, once (the search below is ~n^4)
   for (std::size_t i = 0; i < n; ++i) {
     r[i] = to_robot(pts[i], robot);
     if (length > 0.0) vote[i] = 1.0 / (1.0 + (r[i].x() / length) * (r[i].x() / length));
+    limit[i] = gate.at(r[i].x());
   }
   // One search keeps two winners: among the quadratics through the prior,
   // and among all (the fallback when the prior's holds no majority).
@@ -157,7 +158,7 @@ std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector
         for (std::size_t m = 0; m < n; ++m) {
           const Eigen::Vector2d& p = r[m];
           const double e = std::abs(p.y() - poly2(q, p.x()));
-          if (e <= gate.at(p.x())) {
+          if (e <= limit[m]) {
             votes += vote[m];
             cost += e;
           }
@@ -174,8 +175,7 @@ std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector
   if (2.0 * best->votes < total_votes) return pts;
   std::vector<Eigen::Vector2d> out;
   for (std::size_t i = 0; i < n; ++i) {
-    const double x = r[i].x();
-    if (std::abs(r[i].y() - poly2(best->q, x)) <= gate.at(x)) out.push_back(pts[i]);
+    if (std::abs(r[i].y() - poly2(best->q, r[i].x())) <= limit[i]) out.push_back(pts[i]);
   }
   return out;
 }
@@ -596,7 +596,7 @@ EdgeEstimate EdgeTracker::process(const ScanInput& in) {
       const auto foot = last_curve_.project({robot.x, robot.y, robot.yaw});
       if (foot.inside) {
         prior = ConsensusPrior{to_robot(foot.foot, robot),
-                               std::remainder(last_curve_.heading(foot.state.s) - robot.yaw, 2.0 * M_PI),
+                               last_curve_.heading(foot.state.s) - robot.yaw,
                                v.consensus_prior_gate, v.consensus_prior_angle};
       }
     }
