@@ -85,21 +85,25 @@ void write_report(const Options& o, const data::Dataset& d, const std::vector<Me
   std::ofstream md(prefix + "report.md");
   md << "# scan2edge accuracy: " << d.dir << "\n\nScans after the first " << o.skip
      << " m of true travel where a structure exists; RMS over valid scans.\n\n"
-     << "| method | scored | valid % | y RMS [cm] | y max [cm] | θ RMS [deg] | c RMS [1/m] |\n"
-     << "|---|---|---|---|---|---|---|\n";
+     << "Past end: where the ground truth ends (a row end) and the data goes on, the travel from there to the "
+        "last valid estimate.\n\n"
+     << "| method | scored | valid % | y RMS [cm] | y max [cm] | θ RMS [deg] | c RMS [1/m] | past end [m] |\n"
+     << "|---|---|---|---|---|---|---|---|\n";
   LinePlot plot{"Lateral error vs true s", "s (ground truth) [m]", "y_est - y_true [cm]", {}};
   const char* colours[] = {"blue", "orange", "green"};
   int k = 0;
   for (const auto& r : runs) {
     const Score s = score(r.estimates, d.groundtruth, travel, o.skip);
+    const std::string past_end = s.row_end ? fmt::format("{:.2f}", s.valid_past_end) : "—";
     spdlog::info("{:>9}: scored {:4}  valid {:6.2f} %  y RMS {:6.2f} cm  max {:6.2f} cm  theta RMS {:5.2f} deg  "
-                 "c RMS {:.4f} 1/m",
+                 "c RMS {:.4f} 1/m{}",
                  to_string(r.method), s.scored, 100 * s.valid_fraction, 100 * s.rms_y, 100 * s.max_y,
-                 control::rad2deg(s.rms_theta), s.rms_curvature);
+                 control::rad2deg(s.rms_theta), s.rms_curvature,
+                 s.row_end ? fmt::format("  valid {:.2f} m past the row end", s.valid_past_end) : "");
     char line[256];
-    std::snprintf(line, sizeof line, "| %s | %zu | %.2f | %.2f | %.2f | %.3f | %.4f |\n", to_string(r.method), s.scored,
-                  100 * s.valid_fraction, 100 * s.rms_y, 100 * s.max_y, control::rad2deg(s.rms_theta),
-                  s.rms_curvature);
+    std::snprintf(line, sizeof line, "| %s | %zu | %.2f | %.2f | %.2f | %.3f | %.4f | %s |\n", to_string(r.method),
+                  s.scored, 100 * s.valid_fraction, 100 * s.rms_y, 100 * s.max_y, control::rad2deg(s.rms_theta),
+                  s.rms_curvature, past_end.c_str());
     md << line;
     std::vector<double> xs, ys;
     for (std::size_t i = 0; i < r.estimates.size() && i < d.groundtruth.size(); ++i) {

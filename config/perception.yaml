@@ -60,7 +60,7 @@ model:
 selection:
   lateral_margin: 1.5    # m beyond |y_d|
   ahead: 14.0            # m searched ahead of the reference point
-  behind: 6.0            # m behind it
+  behind: 10.0           # m behind it (6: a weed past a row's last tree outvoted the two trunks left)
   gate: 0.5              # m around the previous edge (gaps of missing trees)
   gate_growth: 0.1       # m per m past its end
   row_gap: 1.0           # m between the near row and the next

@@ -90,24 +90,33 @@ TEST(Follow, StopsAtTheEndOfTheRow) {
   EXPECT_LT(last.odom.x - last_accepted_x, c.safety.coast_distance + 1.5);
 }
 
-// rows-arc seed 3 ends in weeds: near the end, with few trunks left, a
-// weed's quadratic turned the edge by 10 deg in one scan, the 4WS followed
-// it and left the row by 25 cm (e_y RMS 5.9 cm, over the 5 cm of curved
-// rows). The consensus' angle gate against the previous edge keeps it in
-// this (GCC -O3) build. Not under clang -O1 (the sanitizer build, which
-// leaves this test out): there the same run still follows weeds past the
-// row end, 19.7 cm off (README: "what is left").
-TEST(Follow, AWeedNearTheRowEndDoesNotTurnTheEdge) {
+// rows-arc seed 3 ends in weeds: a missing tree, then the last trunk with
+// weeds 0.3-0.5 m beside the row around it. When the selection looked 6 m
+// back, two trunks were left there, a weed's quadratic outvoted them and the
+// 4WS left the row (25 cm without the consensus' angle gate; with it, in
+// this build, 2.4 cm RMS, 7 cm max, 1.5 deg, but under clang -O1 the same
+// run followed weeds past the row end, 19.7 cm off). With 10 m back: 1.8 cm
+// RMS, 3.5 cm max, 0.4 deg, and the estimate ends at the last trunk.
+TEST(Follow, WeedsAtTheRowEndDoNotTurnTheEdge) {
   FollowConfig c = short_follow("rows-arc", control::RobotKind::FourWheelSteering, 40.0);
   const auto log = run_follow(c);
   expect_finite_commands(log);
   const double settling = control::settling_from_gain(c.robot.controller.gains.k_y);
-  const FollowSummary gated = summarize(log, settling);
-  EXPECT_LT(gated.rms_ey, 0.04);
-  EXPECT_LT(gated.max_ey, 0.10);
-  c.tracker.validity.consensus_prior_angle = 0.0;
-  const FollowSummary ungated = summarize(run_follow(c), settling);
-  EXPECT_GT(ungated.max_ey, 2.0 * gated.max_ey);
+  const FollowSummary s = summarize(log, settling);
+  EXPECT_LT(s.rms_ey, 0.03);
+  EXPECT_LT(s.max_ey, 0.06);
+  EXPECT_LT(s.rms_theta, control::deg2rad(1.0));
+  // Valid at most 1 m past the last trunk (where the true state ends).
+  double structure_end = 0.0, last_valid = 0.0, travel = 0.0;
+  for (std::size_t i = 0; i < log.size(); ++i) {
+    if (i > 0) {
+      travel += std::hypot(log[i].truth_pose.x - log[i - 1].truth_pose.x, log[i].truth_pose.y - log[i - 1].truth_pose.y);
+    }
+    if (log[i].truth) structure_end = travel;
+    if (log[i].estimate.valid) last_valid = travel;
+  }
+  EXPECT_FALSE(log.back().truth.has_value()) << "the run must pass the row's last trunk";
+  EXPECT_LT(last_valid - structure_end, 1.0);
 }
 
 TEST(Follow, RejectsAYdWhoseSignDisagreesWithTheWorld) {

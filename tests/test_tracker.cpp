@@ -60,6 +60,7 @@ ep::ScanInput input(const ed::Frame& f, const std::vector<Eigen::Vector3f>* poin
 
 struct Errors {
   double rms_y = 0, rms_theta = 0, valid_fraction = 0;
+  double valid_past_end = 0;  // m travelled past the last frame with a structure while still valid
 };
 
 Errors run(const Recorded& rec, ep::Method method, const ep::TrackerConfig& config = {}) {
@@ -67,12 +68,14 @@ Errors run(const Recorded& rec, ep::Method method, const ep::TrackerConfig& conf
   c.method = method;
   ep::EdgeTracker tracker(c, rec.scenario.sensor_pose, rec.scenario.lidar.kind == ed::SensorKind::Lidar3D);
   const Side piece = rec.sides.front();
-  double sy = 0, st = 0, travel = 0;
+  double sy = 0, st = 0, travel = 0, structure_end = -1.0, last_valid = 0.0;
   int scored = 0, valid = 0;
   for (std::size_t i = 0; i < rec.frames.size(); ++i) {
     const auto& f = rec.frames[i];
     if (i > 0) travel += std::hypot(f.truth.x - rec.frames[i - 1].truth.x, f.truth.y - rec.frames[i - 1].truth.y);
     const auto e = tracker.process(input(f, &f.points, piece.side, piece.y_d));
+    if (f.frenet) structure_end = travel;
+    if (e.valid) last_valid = travel;
     if (travel < 2.0 || !f.frenet) continue;
     ++scored;
     if (!e.valid) continue;
@@ -81,6 +84,7 @@ Errors run(const Recorded& rec, ep::Method method, const ep::TrackerConfig& conf
     st += std::pow(ec::wrap_angle(e.state.theta - f.frenet->theta), 2);
   }
   Errors out;
+  out.valid_past_end = std::max(0.0, last_valid - structure_end);
   out.valid_fraction = scored ? static_cast<double>(valid) / scored : 0.0;
   if (valid) {
     out.rms_y = std::sqrt(sy / valid);
@@ -151,6 +155,22 @@ TEST(EdgeTrackerSuite, SlopedVineyardIn3DWithinLooseBounds) {
   canopy_band.ground.band_min = 0.25;
   canopy_band.ground.band_max = 1.1;
   EXPECT_GT(run(rec, ep::Method::EdgeTrack, canopy_band).rms_y, 2.0 * e.rms_y);
+}
+
+// The README's row end: valid drops to 0 within 1 m after the last tree.
+// rows-end seed 2 has a weed on the row line 2.1 m past its last tree. When
+// the selection looked 6 m back, only two trunks were left there and the
+// weed outvoted them in the consensus: valid 2.4 m past the last tree. With
+// 10 m: 0.57 m (rows-end seeds 1-8: 0.44-0.57 m, docs/perception.md).
+TEST(EdgeTracker, ValidEndsWithinAMetreOfTheLastTreeDespiteAWeedPastIt) {
+  const Recorded rec = record("rows-end", 30.0, 2);
+  ASSERT_FALSE(rec.frames.back().frenet.has_value()) << "the run must pass the row's end";
+  const Errors e = run(rec, ep::Method::EdgeTrack);
+  EXPECT_GE(e.valid_fraction, 0.96);
+  EXPECT_LE(e.valid_past_end, 1.0);
+  ep::TrackerConfig short_back;
+  short_back.selection.behind = 6.0;
+  EXPECT_GT(run(rec, ep::Method::EdgeTrack, short_back).valid_past_end, 1.5);
 }
 
 // rows-arc seed 2 starts beside a missing tree on the clothoid: the next

@@ -65,6 +65,9 @@ TEST(TrackerConfig, IndoorProfileKeepsPostsAndDropsTheRowOnlyGates) {
   EXPECT_DOUBLE_EQ(c.validity.max_curvature, p.validity.max_curvature);
   EXPECT_DOUBLE_EQ(c.map.ray_angle, p.map.ray_angle);
   EXPECT_DOUBLE_EQ(c.map.ray_angle, 0.0);
+  EXPECT_DOUBLE_EQ(c.selection.behind, p.selection.behind);
+  EXPECT_DOUBLE_EQ(c.selection.behind, 6.0);
+  EXPECT_GT(d.selection.behind, c.selection.behind);
   EXPECT_EQ(c.model.split_max_segments, d.model.split_max_segments);
   EXPECT_DOUBLE_EQ(c.selection.turn_connect, d.selection.turn_connect);
   EXPECT_DOUBLE_EQ(c.cluster.tolerance, d.cluster.tolerance);

@@ -36,6 +36,20 @@ Score score(const std::vector<perception::EdgeEstimate>& est, const std::vector<
     sc += ec * ec;
     s.max_y = std::max(s.max_y, std::abs(ey));
   }
+  // The row end: how far the estimate stays valid where nothing stands.
+  std::size_t last = n;
+  for (std::size_t i = n; i-- > 0;) {
+    if (truth[i].state) {
+      last = i;
+      break;
+    }
+  }
+  if (last < n && travel[n - 1] - travel[last] >= kRowEndRun) {
+    s.row_end = true;
+    for (std::size_t i = last + 1; i < n; ++i) {
+      if (est[i].valid) s.valid_past_end = travel[i] - travel[last];
+    }
+  }
   if (s.scored) s.valid_fraction = static_cast<double>(s.valid) / static_cast<double>(s.scored);
   if (s.valid) {
     const double v = static_cast<double>(s.valid);

@@ -16,7 +16,13 @@ struct Score {
   double max_y = 0.0;          // m
   double rms_theta = 0.0;      // rad
   double rms_curvature = 0.0;  // 1/m
+  // A row end: ground truth ends (its last scan with a structure) at least
+  // kRowEndRun m of travel before the data does. Then valid_past_end is the
+  // travel from there to the last valid estimate after it (0: none valid).
+  bool row_end = false;
+  double valid_past_end = 0.0;  // m
 };
+inline constexpr double kRowEndRun = 1.0;  // m
 
 // Distance travelled at each scan (m), from the true poses when the dataset
 // has them, else from odometry.

@@ -49,12 +49,13 @@ void accuracy_section(std::ostream& md, const std::string& dir, const BenchRun& 
   md << "## Perception accuracy and per-scan time\n\n"
      << "Every method on every scenario (frames streamed from the generator; one thread). Scored: scans after the "
         "first 2 m of true travel where a structure exists; RMS over the valid ones (— when none is valid); "
-        "times are EdgeEstimate::times.total.\n\n"
+        "times are EdgeEstimate::times.total. Past end: where the truth ends (a row end), the travel from there "
+        "to the last valid estimate (target: under 1 m).\n\n"
      << "| scenario | method | scored | valid % | y RMS [cm] | y max [cm] | θ̃ RMS [deg] | c RMS [1/m] | "
-        "median / p95 / p99 [ms] |\n|---|---|---|---|---|---|---|---|---|\n";
+        "past end [m] | median / p95 / p99 [ms] |\n|---|---|---|---|---|---|---|---|---|---|\n";
   std::ofstream csv = open(dir + "/accuracy.csv");
   csv << "scenario,sensor,method,scans,scored,valid_fraction,y_rms_m,y_max_m,theta_rms_rad,curvature_rms,"
-         "t_median_ms,t_p95_ms,t_p99_ms\n";
+         "valid_past_end_m,t_median_ms,t_p95_ms,t_p99_ms\n";
   for (const auto& sa : run.accuracy) {
     LinePlot plot{"Lateral error vs true s: " + sa.name, "s (ground truth) [m]", "y_est - y_true [cm]", {}};
     bool first = true;
@@ -66,7 +67,8 @@ void accuracy_section(std::ostream& md, const std::string& dir, const BenchRun& 
       md << "| " << (first ? sa.name : "") << " | " << to_string(m.method) << " | " << s.scored << " | "
          << fmt2(100 * s.valid_fraction) << " | " << (any ? fmt2(100 * s.rms_y) : "—") << " | "
          << (any ? fmt2(100 * s.max_y) : "—") << " | " << (any ? fmt2(rad2deg(s.rms_theta)) : "—") << " | "
-         << (any ? fmt2(s.rms_curvature, 4) : "—") << " | " << fmt2(p.median) << " / " << fmt2(p.p95) << " / "
+         << (any ? fmt2(s.rms_curvature, 4) : "—") << " | " << (s.row_end ? fmt2(s.valid_past_end) : "—")
+         << " | " << fmt2(p.median) << " / " << fmt2(p.p95) << " / "
          << fmt2(p.p99) << " |\n";
       csv << sa.name << ',' << data::to_string(sa.sensor) << ',' << to_string(m.method) << ',' << sa.scans << ','
           << s.scored << ',' << s.valid_fraction << ',';
@@ -75,6 +77,8 @@ void accuracy_section(std::ostream& md, const std::string& dir, const BenchRun& 
       } else {
         csv << ",,,";  // no valid scan: no number
       }
+      csv << ',';
+      if (s.row_end) csv << s.valid_past_end;  // empty: no row end in the data
       csv << ',' << p.median << ',' << p.p95 << ',' << p.p99 << '\n';
       plot.series.push_back(make_series(to_string(m.method), m.s_true, m.y_error_cm, kColours[k++ % 6]));
       first = false;

@@ -33,6 +33,7 @@ struct RowBuilder {
   double row_end;     // m along `line` where trees stop
   World& world;
   Rng& rng;
+  double last_structure = 0.0;  // m along `line`: the followed row's last trunk or post
 
   // One tree (trunk, canopy, branches) at arc length s, lateral offset `off`;
   // branches reach towards `towards` (+1 left, -1 right of the line).
@@ -75,9 +76,14 @@ struct RowBuilder {
     int index = 0;
     for (double s = 0.5 * cfg.spacing; s <= row_end + 1e-9; s += cfg.spacing, ++index) {
       const double sj = std::clamp(s + u(-cfg.spacing_jitter, cfg.spacing_jitter), 0.0, row_end);
-      if (u(0.0, 1.0) >= cfg.missing_prob) tree(sj, off, towards);
+      if (u(0.0, 1.0) >= cfg.missing_prob) {
+        tree(sj, off, towards);
+        if (off == 0.0) last_structure = std::max(last_structure, sj);
+      }
       if (cfg.post_every > 0 && index % cfg.post_every == 0) {
-        const Pose2 p = line.pose_at(std::min(s + 0.5 * cfg.spacing, row_end), off);
+        const double sp = std::min(s + 0.5 * cfg.spacing, row_end);
+        if (off == 0.0) last_structure = std::max(last_structure, sp);
+        const Pose2 p = line.pose_at(sp, off);
         const double g = world.ground.height(p.x, p.y);
         world.primitives.push_back(vertical_cylinder(
             Material::Post, {p.x, p.y}, 0.5 * cfg.post_diameter, g - 0.1, g + cfg.post_height));
@@ -117,6 +123,24 @@ struct RowBuilder {
   }
 };
 
+// The first `length` m of a chain of segments (a clothoid cut keeps its
+// curvature rate).
+std::vector<PathSegment> truncated(const std::vector<PathSegment>& segs, double length) {
+  std::vector<PathSegment> out;
+  double left = length;
+  for (const PathSegment& g : segs) {
+    if (left <= 0.0) break;
+    if (g.length <= left) {
+      out.push_back(g);
+    } else {
+      const double f = left / g.length;
+      out.push_back({left, g.c_start, g.c_start + f * (g.c_end - g.c_start)});
+    }
+    left -= g.length;
+  }
+  return out;
+}
+
 }  // namespace
 
 World make_row_world(const RowWorldConfig& cfg, unsigned seed, std::string name) {
@@ -128,6 +152,7 @@ World make_row_world(const RowWorldConfig& cfg, unsigned seed, std::string name)
 
   std::vector<PathSegment> segs{{cfg.lead_in, 0.0, 0.0}};
   segs.insert(segs.end(), cfg.shape.begin(), cfg.shape.end());
+  const std::vector<PathSegment> segs_row = segs;
   const Pose2 start{-cfg.lead_in, 0.0, 0.0};
   Path2 gamma = Path2::from_segments(start, segs);  // trunk-centre line where trees stand
   const double row_end = gamma.length();
@@ -162,7 +187,10 @@ World make_row_world(const RowWorldConfig& cfg, unsigned seed, std::string name)
   world.route_end = std::max(world.route_start + 1.0, world.route_end);
 
   EdgePiece piece;
-  piece.edge = std::move(gamma);
+  // The structure ends at its last trunk or post, not where the planter's
+  // line does (up to a tree spacing and a missing tree further): past it the
+  // ground truth is empty, and "valid past the row end" is measured from it.
+  piece.edge = b.last_structure > 1.0 ? Path2::from_segments(start, truncated(segs_row, b.last_structure)) : std::move(gamma);
   piece.side = cfg.side;
   piece.y_d = cfg.y_d;
   world.pieces.push_back(std::move(piece));

@@ -335,6 +335,7 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureMode
     // Direction: principal axis of the last few points at this end (two
     // points alone turn a trunk centre's noise into a wrong heading).
     Eigen::Vector2d dir(forward ? 1.0 : -1.0, 0.0);
+    double lever = 0.0;  // m from the points' mean, where the axis is the row's tangent, to the end
     const std::size_t last = std::min<std::size_t>(n, 4);
     if (last >= 2) {
       Eigen::Vector2d mean = Eigen::Vector2d::Zero();
@@ -352,7 +353,10 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureMode
       const Eigen::Vector2d span = at(0)->r - at(last - 1)->r;
       if (axis.dot(turned && forward ? span : dir) < 0.0) axis = -axis;
       // Trust it only when the points span some length along the row.
-      if (eig.eigenvalues()(1) > 0.5) dir = axis;
+      if (eig.eigenvalues()(1) > 0.5) {
+        dir = axis;
+        lever = std::max(0.0, (end_pt->r - mean).dot(dir));
+      }
     }
     double beyond = 0.2;  // past the skipped points
     for (std::size_t i = 0; i < skip; ++i) {
@@ -366,9 +370,14 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureMode
       const double along = d.dot(dir);
       if (along <= beyond || along > c.chain_step || taken(&k)) continue;
       const double off = std::abs(dir.x() * d.y() - dir.y() * d.x());
-      // A row of radius R leaves the straight prediction by along²/(2R):
-      // on an R 25 m row a missing tree (a 5 m step) is 0.5 m off it.
-      const double bend = c.chain_min_radius > 0.0 ? along * along / (2.0 * c.chain_min_radius) : 0.0;
+      // A row of radius R leaves its tangent at the points' mean by u²/(2R),
+      // u from the mean; measured from the end point, `lever` ahead of it,
+      // that is ((lever + along)² - lever²)/(2R) (on an R 25 m row a missing
+      // tree, a 5 m step, is 0.5 m off the axis; the axis is the chord of the
+      // last points, so an S-curve's next trunk is off by the lever's share
+      // too: without it the chain stopped at the bend, noisy-2d 5.7 cm).
+      const double bend =
+          c.chain_min_radius > 0.0 ? (2.0 * lever * along + along * along) / (2.0 * c.chain_min_radius) : 0.0;
       // At most row_gap, wherever the step lands: the next row is farther.
       if (off > std::min(c.row_gap, c.chain_tolerance + c.chain_tolerance_per_m * along + bend)) continue;
       const double cost = along + 4.0 * off;

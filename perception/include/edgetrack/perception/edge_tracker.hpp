@@ -22,7 +22,10 @@ Method method_from_string(const std::string& name);  // edgetrack|poly2|line; th
 struct SelectionConfig {
   double lateral_margin = 1.5;  // m accepted beyond |y_d| when (re)acquiring the structure
   double ahead = 14.0;          // m ahead of the reference point searched
-  double behind = 6.0;          // m behind it (the map keeps what was passed)
+  // m behind it (the map keeps what was passed). 10, not 6: near a row's
+  // end, with no trunks ahead, 6 m held two trunks and a weed past the last
+  // tree outvoted them (valid 2.4 m past it, rows-end seed 2; 0.57 m now).
+  double behind = 10.0;
   double gate = 0.5;            // m around the previous Γ once tracking
   double gate_growth = 0.1;     // m of gate per m past the previous Γ's end
   double row_gap = 1.0;         // m: lateral gap that separates the near row from the next
@@ -155,12 +158,14 @@ struct TrackerConfig {
 // (the thinned rays of the row profile lost the 4 cm legs: the course was
 // not completed), posts of one or two voxel columns are candidates, and the two gates made for rows are off (the
 // quadratic consensus cuts corners and the leg circle, c = 0.33 1/m; walls
-// turn corners harder than max_curvature).
+// turn corners harder than max_curvature). The selection looks 6 m back, not
+// the rows' 10: walls round the corners passed bent Γ (course not completed).
 inline TrackerConfig indoor_profile(TrackerConfig base = {}) {
   base.map.ray_angle = 0.0;  // a ray to every hit: with one per direction cell the legs were lost
   base.cluster.post_min_support = 8;
   base.validity.consensus_threshold = 0.0;
   base.validity.max_curvature = 0.0;
+  base.selection.behind = 6.0;
   return base;
 }
 
