@@ -1,6 +1,6 @@
 # edgetrack perception configuration for indoor structures (boxes, walls,
 # shelf legs: the paper's indoor course), scan2edge/follow --config. It is
-# config/perception.yaml (the defaults) with five changes, all for what tree
+# config/perception.yaml (the defaults) with six changes, all for what tree
 # rows do not have (docs/perception.md, "Indoor profile"); perception::
 # indoor_profile() is the same, and bench and `follow --world indoor` use it
 # when no --config is given:
@@ -13,7 +13,10 @@
 #    4 cm legs: the course was not completed; costs insertion time).
 #  - selection.behind 6 m: walls and boxes 6-10 m behind, round the corners
 #    the robot has passed, bent Γ (the course was not completed: 19.8 of
-#    25.3 m); the rows' 10 m is for the few trunks left near a row's end.
+#    25.3 m); the rows' 10 m is for the few trunks left near a row's end;
+#  - selection.chain_bend_from_mean false: walls are straight between
+#    corners; with the rows' setting the sanitizer build (other rounding)
+#    left the circle of shelf legs by 0.5 m and stopped.
 # Every key not written here takes its default (config/perception.yaml).
 cluster:
   post_min_support: 8    # raw points that keep a cluster of < min_points columns (posts, legs)
@@ -24,3 +27,4 @@ map:
   ray_angle: 0.0          # a ray to every hit
 selection:
   behind: 6.0            # structures round the corners passed stay out
+  chain_bend_from_mean: false  # the chain's bend allowance from the end point

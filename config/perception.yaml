@@ -73,6 +73,7 @@ selection:
   chain_tolerance: 0.35  # m off the predicted line...
   chain_tolerance_per_m: 0.04  # ...plus this per metre of step...
   chain_min_radius: 20.0 # m: ...plus step^2/(2R), the bend of the tightest row expected (0: none)
+  chain_bend_from_mean: true  # that bend counts from the mean of the last points (their axis is the tangent there)
 fit:
   noise_sigma: 0.03      # m, scatter of edge points across the edge: sets the stiffness
   smoothing: -1.0        # < 0: from noise_sigma (docs/edge_fit.md)

@@ -30,9 +30,10 @@ source ./scripts/sanitizer_env.sh
 # And EdgeTrackerSuite.*: two full 40 m suite runs (accuracy, not memory; a minute under ASan).
 # And BenchCli.QuickReportIsCompleteAndFinite: `bench --quick` re-runs code the
 # other tests cover (60 s under ASan, the slowest test there; 14 s normally).
-# And Follow.AWeedNearTheRowEndDoesNotTurnTheEdge: two 40 m closed loops whose
-# episode (a weed at a row end) depends on the compiler's rounding, like the
-# accuracy tests above (~40 s under ASan).
-exclude='^regress_recorded$|^consumer_find_package$|^EdgeFit.StraightRowCentimetreAndSubDegree$|^Robots/FollowStraight.TracksTheRowAfterSettling/|^CarLike.MatchesTheClosedLoopEquationWithIdealActuators$|^EdgeTrackerSuite\.|^BenchCli\.QuickReportIsCompleteAndFinite$|^Follow\.AWeedNearTheRowEndDoesNotTurnTheEdge$'
+# And Follow.WeedsAtTheRowEndDoNotTurnTheEdge: a 40 m closed loop whose
+# episode (weeds beside the row's last trunks) depends on the compiler's
+# rounding, like the accuracy tests above: under clang -O1 the same run is
+# 5.5 cm RMS, 21 cm max (~25 s under ASan; README, closed loop).
+exclude='^regress_recorded$|^consumer_find_package$|^EdgeFit.StraightRowCentimetreAndSubDegree$|^Robots/FollowStraight.TracksTheRowAfterSettling/|^CarLike.MatchesTheClosedLoopEquationWithIdealActuators$|^EdgeTrackerSuite\.|^BenchCli\.QuickReportIsCompleteAndFinite$|^Follow\.WeedsAtTheRowEndDoNotTurnTheEdge$'
 ctest --test-dir build-asan --output-on-failure -j "$JOBS" -E "$exclude"
 ./scripts/fuzz.sh --time "${FUZZ_CI_SECONDS:-5}"

@@ -22,6 +22,8 @@ TEST(TrackerConfig, ShippedFileEqualsTheDefaults) {
   EXPECT_DOUBLE_EQ(c.map.resolution, d.map.resolution);
   EXPECT_EQ(c.columns_3d, d.columns_3d);
   EXPECT_DOUBLE_EQ(c.map.window, d.map.window);
+  EXPECT_DOUBLE_EQ(c.selection.behind, d.selection.behind);
+  EXPECT_EQ(c.selection.chain_bend_from_mean, d.selection.chain_bend_from_mean);
   EXPECT_EQ(c.map.raw_points_per_voxel, d.map.raw_points_per_voxel);
   EXPECT_DOUBLE_EQ(c.ground.band_max, d.ground.band_max);
   EXPECT_DOUBLE_EQ(c.cluster.tolerance, d.cluster.tolerance);
@@ -68,6 +70,9 @@ TEST(TrackerConfig, IndoorProfileKeepsPostsAndDropsTheRowOnlyGates) {
   EXPECT_DOUBLE_EQ(c.selection.behind, p.selection.behind);
   EXPECT_DOUBLE_EQ(c.selection.behind, 6.0);
   EXPECT_GT(d.selection.behind, c.selection.behind);
+  EXPECT_EQ(c.selection.chain_bend_from_mean, p.selection.chain_bend_from_mean);
+  EXPECT_FALSE(c.selection.chain_bend_from_mean);
+  EXPECT_TRUE(d.selection.chain_bend_from_mean);
   EXPECT_EQ(c.model.split_max_segments, d.model.split_max_segments);
   EXPECT_DOUBLE_EQ(c.selection.turn_connect, d.selection.turn_connect);
   EXPECT_DOUBLE_EQ(c.cluster.tolerance, d.cluster.tolerance);

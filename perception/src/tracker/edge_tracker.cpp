@@ -355,7 +355,7 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureMode
       // Trust it only when the points span some length along the row.
       if (eig.eigenvalues()(1) > 0.5) {
         dir = axis;
-        lever = std::max(0.0, (end_pt->r - mean).dot(dir));
+        if (c.chain_bend_from_mean) lever = std::max(0.0, (end_pt->r - mean).dot(dir));
       }
     }
     double beyond = 0.2;  // past the skipped points

@@ -46,6 +46,11 @@ struct SelectionConfig {
   double chain_tolerance = 0.35;       // m off the predicted line accepted per step...
   double chain_tolerance_per_m = 0.04; // ...plus this per metre of step (heading error)...
   double chain_min_radius = 20.0;      // m: ...plus step²/(2R), the bend of the tightest row expected (0: none)
+  // The bend counts from the mean of the last points, where their axis is
+  // the row's tangent: ((lever + step)² - lever²)/(2R), lever = the end
+  // point's distance past that mean (false: step²/(2R) from the end point,
+  // which stopped the chain at an S-curve's bend: noisy-2d 5.71 -> 2.27 cm).
+  bool chain_bend_from_mean = true;
 };
 
 struct ValidityConfig {
@@ -159,13 +164,18 @@ struct TrackerConfig {
 // not completed), posts of one or two voxel columns are candidates, and the two gates made for rows are off (the
 // quadratic consensus cuts corners and the leg circle, c = 0.33 1/m; walls
 // turn corners harder than max_curvature). The selection looks 6 m back, not
-// the rows' 10: walls round the corners passed bent Γ (course not completed).
+// the rows' 10 (walls round the corners passed bent Γ: course not completed),
+// and chains with the bend from the end point (walls are straight between
+// corners; with the rows' bend from the mean the sanitizer build, whose
+// rounding differs, left the shelf-leg circle by 0.5 m and stopped).
+
 inline TrackerConfig indoor_profile(TrackerConfig base = {}) {
   base.map.ray_angle = 0.0;  // a ray to every hit: with one per direction cell the legs were lost
   base.cluster.post_min_support = 8;
   base.validity.consensus_threshold = 0.0;
   base.validity.max_curvature = 0.0;
   base.selection.behind = 6.0;
+  base.selection.chain_bend_from_mean = false;
   return base;
 }
 
