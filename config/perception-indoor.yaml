@@ -10,7 +10,7 @@
 #    there for weeds and branch tips beside tree rows);
 #  - validity.max_curvature 0: walls turn corners;
 #  - map.ray_angle 0: a ray to every hit (one ray per direction cell lost the
-#    4 cm legs: the course was not completed; costs insertion time).
+#    4 cm legs: the course was not completed; costs insertion time);
 #  - selection.behind 6 m: walls and boxes 6-10 m behind, round the corners
 #    the robot has passed, bent Γ (the course was not completed: 19.8 of
 #    25.3 m); the rows' 10 m is for the few trunks left near a row's end;

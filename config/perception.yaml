@@ -72,8 +72,8 @@ selection:
   chain_step: 9.0        # m, longest step along the row
   chain_tolerance: 0.35  # m off the predicted line...
   chain_tolerance_per_m: 0.04  # ...plus this per metre of step...
-  chain_min_radius: 20.0 # m: ...plus step^2/(2R), the bend of the tightest row expected (0: none)
-  chain_bend_from_mean: true  # that bend counts from the mean of the last points (their axis is the tangent there)
+  chain_min_radius: 20.0 # m: ...plus the bend of a row of this radius, the tightest expected (0: none)
+  chain_bend_from_mean: true  # ((lever+step)^2 - lever^2)/(2R), lever = end point past the last points' mean (false: step^2/(2R))
 fit:
   noise_sigma: 0.03      # m, scatter of edge points across the edge: sets the stiffness
   smoothing: -1.0        # < 0: from noise_sigma (docs/edge_fit.md)

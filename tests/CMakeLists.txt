@@ -62,6 +62,8 @@ target_link_libraries(test_tracker PRIVATE edgetrack::perception edgetrack::worl
 # The closed loop of `edgetrack follow` (issue 5): short follows, row end.
 edgetrack_add_test(test_follow test_follow.cpp)
 target_link_libraries(test_follow PRIVATE edgetrack_app_common)
+edgetrack_add_test(test_accuracy test_accuracy.cpp)
+target_link_libraries(test_accuracy PRIVATE edgetrack_app_common)
 
 edgetrack_add_test(test_tracker_config test_tracker_config.cpp)
 target_link_libraries(test_tracker_config PRIVATE edgetrack_app_common)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "common/bench_suite.hpp"
 #include "common/controller_slot.hpp"
@@ -88,15 +89,31 @@ TEST(Follow, StopsAtTheEndOfTheRow) {
   }
   EXPECT_TRUE(saw_row_end);
   EXPECT_LT(last.odom.x - last_accepted_x, c.safety.coast_distance + 1.5);
+  // The README's row end: valid at most 1 m past the last tree, where the
+  // true state ends (rows-end has 10 m of headland after it). The robot
+  // stops within about 2 m, so the data is too short for
+  // row_end_validity's censoring rule; here the stop itself bounds it.
+  double travel = 0.0, structure_end = -1.0, last_valid = 0.0;
+  for (std::size_t i = 0; i < log.size(); ++i) {
+    if (i > 0) {
+      const auto& p = log[i - 1].truth_pose;
+      travel += std::hypot(log[i].truth_pose.x - p.x, log[i].truth_pose.y - p.y);
+    }
+    if (log[i].truth) structure_end = travel;
+    if (log[i].estimate.valid) last_valid = travel;
+  }
+  ASSERT_GE(structure_end, 0.0);
+  ASSERT_FALSE(log.back().truth.has_value()) << "the run must pass the row's last trunk";
+  EXPECT_LT(last_valid - structure_end, 1.0);
 }
 
 // rows-arc seed 3 ends in weeds: a missing tree, then the last trunk with
-// weeds 0.3-0.5 m beside the row around it. When the selection looked 6 m
-// back, two trunks were left there, a weed's quadratic outvoted them and the
-// 4WS left the row (25 cm without the consensus' angle gate; with it, in
-// this build, 2.4 cm RMS, 7 cm max, 1.5 deg, but under clang -O1 the same
-// run followed weeds past the row end, 19.7 cm off). With 10 m back: 1.8 cm
-// RMS, 3.5 cm max, 0.4 deg, and the estimate ends at the last trunk.
+// weeds 0.3-0.5 m beside the row around it. With the selection of session 5
+// (6 m back, the chain's bend from the end point) a weed's quadratic could
+// outvote the two trunks left; scored up to the last trunk that run gives
+// 2.2 cm RMS, 7.0 cm max, 1.1 deg (it left the row by 25 cm without the
+// consensus' angle gate). Now: 1.8 cm, 3.5 cm, 0.4 deg. The route ends
+// 0.5 m past the last trunk; the row end itself is StopsAtTheEndOfTheRow's.
 TEST(Follow, WeedsAtTheRowEndDoNotTurnTheEdge) {
   FollowConfig c = short_follow("rows-arc", control::RobotKind::FourWheelSteering, 40.0);
   const auto log = run_follow(c);
@@ -106,17 +123,6 @@ TEST(Follow, WeedsAtTheRowEndDoNotTurnTheEdge) {
   EXPECT_LT(s.rms_ey, 0.03);
   EXPECT_LT(s.max_ey, 0.06);
   EXPECT_LT(s.rms_theta, control::deg2rad(1.0));
-  // Valid at most 1 m past the last trunk (where the true state ends).
-  double structure_end = 0.0, last_valid = 0.0, travel = 0.0;
-  for (std::size_t i = 0; i < log.size(); ++i) {
-    if (i > 0) {
-      travel += std::hypot(log[i].truth_pose.x - log[i - 1].truth_pose.x, log[i].truth_pose.y - log[i - 1].truth_pose.y);
-    }
-    if (log[i].truth) structure_end = travel;
-    if (log[i].estimate.valid) last_valid = travel;
-  }
-  EXPECT_FALSE(log.back().truth.has_value()) << "the run must pass the row's last trunk";
-  EXPECT_LT(last_valid - structure_end, 1.0);
 }
 
 TEST(Follow, RejectsAYdWhoseSignDisagreesWithTheWorld) {

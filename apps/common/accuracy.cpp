@@ -36,20 +36,15 @@ Score score(const std::vector<perception::EdgeEstimate>& est, const std::vector<
     sc += ec * ec;
     s.max_y = std::max(s.max_y, std::abs(ey));
   }
-  // The row end: how far the estimate stays valid where nothing stands.
-  std::size_t last = n;
-  for (std::size_t i = n; i-- > 0;) {
-    if (truth[i].state) {
-      last = i;
-      break;
-    }
+  std::vector<bool> has_truth(n), valid(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    has_truth[i] = truth[i].state.has_value();
+    valid[i] = est[i].valid;
   }
-  if (last < n && travel[n - 1] - travel[last] >= kRowEndRun) {
-    s.row_end = true;
-    for (std::size_t i = last + 1; i < n; ++i) {
-      if (est[i].valid) s.valid_past_end = travel[i] - travel[last];
-    }
-  }
+  const RowEndValidity end = row_end_validity(has_truth, valid, travel);
+  s.row_end = end.found;
+  s.valid_past_end = end.valid_past_end;
+  s.valid_at_data_end = end.valid_at_data_end;
   if (s.scored) s.valid_fraction = static_cast<double>(s.valid) / static_cast<double>(s.scored);
   if (s.valid) {
     const double v = static_cast<double>(s.valid);
@@ -58,6 +53,26 @@ Score score(const std::vector<perception::EdgeEstimate>& est, const std::vector<
     s.rms_curvature = std::sqrt(sc / v);
   }
   return s;
+}
+
+RowEndValidity row_end_validity(const std::vector<bool>& has_truth, const std::vector<bool>& valid,
+                                const std::vector<double>& travel) {
+  RowEndValidity out;
+  const std::size_t n = std::min({has_truth.size(), valid.size(), travel.size()});
+  std::size_t last = n;  // the truth's last scan with a structure
+  for (std::size_t i = n; i-- > 0;) {
+    if (has_truth[i]) {
+      last = i;
+      break;
+    }
+  }
+  if (last == n || travel[n - 1] - travel[last] < kRowEndRun) return out;
+  out.found = true;
+  for (std::size_t i = last + 1; i < n; ++i) {
+    if (valid[i]) out.valid_past_end = travel[i] - travel[last];
+  }
+  out.valid_at_data_end = valid[n - 1];
+  return out;
 }
 
 Percentiles percentiles(std::vector<double> v) {

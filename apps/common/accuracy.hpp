@@ -16,13 +16,26 @@ struct Score {
   double max_y = 0.0;          // m
   double rms_theta = 0.0;      // rad
   double rms_curvature = 0.0;  // 1/m
-  // A row end: ground truth ends (its last scan with a structure) at least
-  // kRowEndRun m of travel before the data does. Then valid_past_end is the
-  // travel from there to the last valid estimate after it (0: none valid).
+  // The row end (row_end_validity below): found, and how far past it the
+  // last valid estimate came.
   bool row_end = false;
   double valid_past_end = 0.0;  // m
+  bool valid_at_data_end = false;  // still valid at the last scan: valid_past_end is a lower bound
 };
-inline constexpr double kRowEndRun = 1.0;  // m
+
+// m of travel the data must go on after the truth's last structure for that
+// to count as a row end: twice the target (valid within 1 m), so an
+// estimate valid to the end of the data cannot read as a met target.
+inline constexpr double kRowEndRun = 2.0;
+
+struct RowEndValidity {
+  bool found = false;              // the truth ends >= kRowEndRun before the data
+  double valid_past_end = 0.0;     // m from the truth's last scan to the last valid estimate after it (0: none)
+  bool valid_at_data_end = false;  // the last scan is valid (the figure is censored)
+};
+// has_truth, valid and travel: one entry per scan (the shortest length counts).
+RowEndValidity row_end_validity(const std::vector<bool>& has_truth, const std::vector<bool>& valid,
+                                const std::vector<double>& travel);
 
 // Distance travelled at each scan (m), from the true poses when the dataset
 // has them, else from odometry.

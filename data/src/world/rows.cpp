@@ -72,17 +72,18 @@ struct RowBuilder {
   }
   double u(double a, double b) { return uniform(rng, a, b); }
 
-  void row(double off, double towards) {
+  // followed: the row whose last trunk or post ends the ground truth.
+  void row(double off, double towards, bool followed) {
     int index = 0;
     for (double s = 0.5 * cfg.spacing; s <= row_end + 1e-9; s += cfg.spacing, ++index) {
       const double sj = std::clamp(s + u(-cfg.spacing_jitter, cfg.spacing_jitter), 0.0, row_end);
       if (u(0.0, 1.0) >= cfg.missing_prob) {
         tree(sj, off, towards);
-        if (off == 0.0) last_structure = std::max(last_structure, sj);
+        if (followed) last_structure = std::max(last_structure, sj);
       }
       if (cfg.post_every > 0 && index % cfg.post_every == 0) {
         const double sp = std::min(s + 0.5 * cfg.spacing, row_end);
-        if (off == 0.0) last_structure = std::max(last_structure, sp);
+        if (followed) last_structure = std::max(last_structure, sp);
         const Pose2 p = line.pose_at(sp, off);
         const double g = world.ground.height(p.x, p.y);
         world.primitives.push_back(vertical_cylinder(
@@ -129,8 +130,8 @@ std::vector<PathSegment> truncated(const std::vector<PathSegment>& segs, double 
   std::vector<PathSegment> out;
   double left = length;
   for (const PathSegment& g : segs) {
-    if (left <= 0.0) break;
-    if (g.length <= left) {
+    if (left <= 1e-6) break;  // no sliver: two equal arc lengths would divide by zero
+    if (g.length <= left + 1e-6) {
       out.push_back(g);
     } else {
       const double f = left / g.length;
@@ -154,20 +155,21 @@ World make_row_world(const RowWorldConfig& cfg, unsigned seed, std::string name)
   segs.insert(segs.end(), cfg.shape.begin(), cfg.shape.end());
   const std::vector<PathSegment> segs_row = segs;
   const Pose2 start{-cfg.lead_in, 0.0, 0.0};
-  Path2 gamma = Path2::from_segments(start, segs);  // trunk-centre line where trees stand
-  const double row_end = gamma.length();
+  // m along the planter's line where trees may stand (the last one stands
+  // up to a spacing and a missing tree before it).
+  const double row_end = Path2::from_segments(start, segs).length();
   const double c_end = segs.back().c_end;
   segs.push_back({cfg.headland + 3.0, c_end, c_end});  // the route runs on past the end
   const Path2 line = Path2::from_segments(start, segs);
 
   RowBuilder b{cfg, line, row_end, world, rng};
   const double robot_dir = cfg.y_d > 0.0 ? 1.0 : -1.0;  // lateral sign of the robot
-  b.row(0.0, robot_dir);
+  b.row(0.0, robot_dir, true);
   b.vegetation(0.0);
   if (cfg.row_spacing > 0.0) {
-    b.row(robot_dir * cfg.row_spacing, -robot_dir);
+    b.row(robot_dir * cfg.row_spacing, -robot_dir, false);
     b.vegetation(robot_dir * cfg.row_spacing);
-    if (cfg.row_behind) b.row(-robot_dir * cfg.row_spacing, robot_dir);
+    if (cfg.row_behind) b.row(-robot_dir * cfg.row_spacing, robot_dir, false);
   }
 
   std::vector<Eigen::Vector2d> route;
@@ -190,7 +192,8 @@ World make_row_world(const RowWorldConfig& cfg, unsigned seed, std::string name)
   // The structure ends at its last trunk or post, not where the planter's
   // line does (up to a tree spacing and a missing tree further): past it the
   // ground truth is empty, and "valid past the row end" is measured from it.
-  piece.edge = b.last_structure > 1.0 ? Path2::from_segments(start, truncated(segs_row, b.last_structure)) : std::move(gamma);
+  // A row with nothing on it gets a 1 mm edge behind the start: no truth.
+  piece.edge = Path2::from_segments(start, truncated(segs_row, std::max(b.last_structure, 1e-3)));
   piece.side = cfg.side;
   piece.y_d = cfg.y_d;
   world.pieces.push_back(std::move(piece));

@@ -355,7 +355,9 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureMode
       // Trust it only when the points span some length along the row.
       if (eig.eigenvalues()(1) > 0.5) {
         dir = axis;
-        if (c.chain_bend_from_mean) lever = std::max(0.0, (end_pt->r - mean).dot(dir));
+        // At most half a chain step: after long gap steps the mean lies far
+        // back and the allowance would reach row_gap for any step.
+        if (c.chain_bend_from_mean) lever = std::clamp((end_pt->r - mean).dot(dir), 0.0, 0.5 * c.chain_step);
       }
     }
     double beyond = 0.2;  // past the skipped points

@@ -45,7 +45,7 @@ struct SelectionConfig {
   double chain_step = 9.0;      // m: longest step when chaining along the row (gaps)
   double chain_tolerance = 0.35;       // m off the predicted line accepted per step...
   double chain_tolerance_per_m = 0.04; // ...plus this per metre of step (heading error)...
-  double chain_min_radius = 20.0;      // m: ...plus step²/(2R), the bend of the tightest row expected (0: none)
+  double chain_min_radius = 20.0;      // m: ...plus the bend of the tightest row expected, R (0: none)
   // The bend counts from the mean of the last points, where their axis is
   // the row's tangent: ((lever + step)² - lever²)/(2R), lever = the end
   // point's distance past that mean (false: step²/(2R) from the end point,
@@ -168,7 +168,6 @@ struct TrackerConfig {
 // and chains with the bend from the end point (walls are straight between
 // corners; with the rows' bend from the mean the sanitizer build, whose
 // rounding differs, left the shelf-leg circle by 0.5 m and stopped).
-
 inline TrackerConfig indoor_profile(TrackerConfig base = {}) {
   base.map.ray_angle = 0.0;  // a ray to every hit: with one per direction cell the legs were lost
   base.cluster.post_min_support = 8;
