@@ -89,10 +89,17 @@ TEST(Follow, StopsAtTheEndOfTheRow) {
   }
   EXPECT_TRUE(saw_row_end);
   EXPECT_LT(last.odom.x - last_accepted_x, c.safety.coast_distance + 1.5);
-  // The README's row end: valid at most 1 m past the last tree, where the
-  // true state ends (rows-end has 10 m of headland after it). The robot
-  // stops within about 2 m, so the data is too short for
-  // row_end_validity's censoring rule; here the stop itself bounds it.
+}
+
+// The README's row end in closed loop: valid at most 1 m past the last tree,
+// where the true state ends (rows-end has 10 m of headland after it). The
+// robot stops within about 2 m, so the data is too short for
+// row_end_validity's censoring rule; here the stop itself bounds it. In the
+// normal build only: under clang -O1 the same run stays valid 2.7 m past the
+// last trunk (a weed; README, closed loop).
+TEST(Follow, ValidEndsWithinAMetreOfTheLastTrunk) {
+  FollowConfig c = short_follow("rows-end", control::RobotKind::FourWheelSteering, 10.0);
+  const auto log = run_follow(c);
   double travel = 0.0, structure_end = -1.0, last_valid = 0.0;
   for (std::size_t i = 0; i < log.size(); ++i) {
     if (i > 0) {
