@@ -94,16 +94,12 @@ void write_report(const Options& o, const data::Dataset& d, const std::vector<Me
   int k = 0;
   for (const auto& r : runs) {
     const Score s = score(r.estimates, d.groundtruth, travel, o.skip);
-    // ">": still valid at the last scan, so at least that far.
-    const std::string past_end =
-        s.row_end ? fmt::format("{}{:.2f}", s.valid_at_data_end ? ">" : "", s.valid_past_end) : "—";
+    const std::string past_end = format_past_end(s.row_end);
     spdlog::info("{:>9}: scored {:4}  valid {:6.2f} %  y RMS {:6.2f} cm  max {:6.2f} cm  theta RMS {:5.2f} deg  "
                  "c RMS {:.4f} 1/m{}",
                  to_string(r.method), s.scored, 100 * s.valid_fraction, 100 * s.rms_y, 100 * s.max_y,
                  control::rad2deg(s.rms_theta), s.rms_curvature,
-                 s.row_end ? fmt::format("  valid {}{:.2f} m past the row end", s.valid_at_data_end ? ">" : "",
-                                         s.valid_past_end)
-                           : "");
+                 s.row_end.found ? fmt::format("  valid {} m past the row end", past_end) : "");
     char line[256];
     std::snprintf(line, sizeof line, "| %s | %zu | %.2f | %.2f | %.2f | %.3f | %.4f | %s |\n", to_string(r.method),
                   s.scored, 100 * s.valid_fraction, 100 * s.rms_y, 100 * s.max_y, control::rad2deg(s.rms_theta),

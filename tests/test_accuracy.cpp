@@ -66,3 +66,9 @@ TEST(RowEndValidity, NoRowEndWhenTheDataStopsWithinTwoMetres) {
   EXPECT_FALSE(ea::row_end_validity({}, {}, {}).found);
   EXPECT_FALSE(ea::row_end_validity(first(20, 10), first(5, 5), every_half_metre(20)).found);
 }
+
+TEST(RowEndValidity, TablesMarkALowerBoundAndNoRowEnd) {
+  EXPECT_EQ(ea::format_past_end({}), "—");
+  EXPECT_EQ(ea::format_past_end({true, 0.614, false}), "0.61");
+  EXPECT_EQ(ea::format_past_end({true, 5.0, true}), ">5.00");
+}

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "edgetrack/control/laws.hpp"
 
@@ -41,10 +42,7 @@ Score score(const std::vector<perception::EdgeEstimate>& est, const std::vector<
     has_truth[i] = truth[i].state.has_value();
     valid[i] = est[i].valid;
   }
-  const RowEndValidity end = row_end_validity(has_truth, valid, travel);
-  s.row_end = end.found;
-  s.valid_past_end = end.valid_past_end;
-  s.valid_at_data_end = end.valid_at_data_end;
+  s.row_end = row_end_validity(has_truth, valid, travel);
   if (s.scored) s.valid_fraction = static_cast<double>(s.valid) / static_cast<double>(s.scored);
   if (s.valid) {
     const double v = static_cast<double>(s.valid);
@@ -73,6 +71,13 @@ RowEndValidity row_end_validity(const std::vector<bool>& has_truth, const std::v
   }
   out.valid_at_data_end = valid[n - 1];
   return out;
+}
+
+std::string format_past_end(const RowEndValidity& r) {
+  if (!r.found) return "—";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%s%.2f", r.valid_at_data_end ? ">" : "", r.valid_past_end);
+  return buf;
 }
 
 Percentiles percentiles(std::vector<double> v) {

@@ -1,12 +1,19 @@
 #pragma once
 // Accuracy of per-scan edge estimates against ground truth, and timing
 // summaries: what scan2edge and bench report.
+#include <string>
 #include <vector>
 
 #include "edgetrack/data/dataset.hpp"
 #include "edgetrack/perception/edge_tracker.hpp"
 
 namespace edgetrack::apps {
+
+struct RowEndValidity {
+  bool found = false;              // the truth ends >= kRowEndRun before the data
+  double valid_past_end = 0.0;     // m from the truth's last scan to the last valid estimate after it (0: none)
+  bool valid_at_data_end = false;  // the last scan is valid (the figure is censored)
+};
 
 struct Score {
   std::size_t scored = 0;      // scans that count: past the first metres, structure present
@@ -16,11 +23,7 @@ struct Score {
   double max_y = 0.0;          // m
   double rms_theta = 0.0;      // rad
   double rms_curvature = 0.0;  // 1/m
-  // The row end (row_end_validity below): found, and how far past it the
-  // last valid estimate came.
-  bool row_end = false;
-  double valid_past_end = 0.0;  // m
-  bool valid_at_data_end = false;  // still valid at the last scan: valid_past_end is a lower bound
+  RowEndValidity row_end{};    // where the truth ends before the data (row_end_validity below)
 };
 
 // m of travel the data must go on after the truth's last structure for that
@@ -28,14 +31,11 @@ struct Score {
 // estimate valid to the end of the data cannot read as a met target.
 inline constexpr double kRowEndRun = 2.0;
 
-struct RowEndValidity {
-  bool found = false;              // the truth ends >= kRowEndRun before the data
-  double valid_past_end = 0.0;     // m from the truth's last scan to the last valid estimate after it (0: none)
-  bool valid_at_data_end = false;  // the last scan is valid (the figure is censored)
-};
 // has_truth, valid and travel: one entry per scan (the shortest length counts).
 RowEndValidity row_end_validity(const std::vector<bool>& has_truth, const std::vector<bool>& valid,
                                 const std::vector<double>& travel);
+// For tables: "—" without a row end, ">x.xx" when still valid at the data's end, else "x.xx".
+std::string format_past_end(const RowEndValidity& r);
 
 // Distance travelled at each scan (m), from the true poses when the dataset
 // has them, else from odometry.

@@ -67,7 +67,7 @@ void accuracy_section(std::ostream& md, const std::string& dir, const BenchRun& 
       md << "| " << (first ? sa.name : "") << " | " << to_string(m.method) << " | " << s.scored << " | "
          << fmt2(100 * s.valid_fraction) << " | " << (any ? fmt2(100 * s.rms_y) : "—") << " | "
          << (any ? fmt2(100 * s.max_y) : "—") << " | " << (any ? fmt2(rad2deg(s.rms_theta)) : "—") << " | "
-         << (any ? fmt2(s.rms_curvature, 4) : "—") << " | " << (s.row_end ? (s.valid_at_data_end ? ">" : "") + fmt2(s.valid_past_end) : "—")
+         << (any ? fmt2(s.rms_curvature, 4) : "—") << " | " << format_past_end(s.row_end)
          << " | " << fmt2(p.median) << " / " << fmt2(p.p95) << " / "
          << fmt2(p.p99) << " |\n";
       csv << sa.name << ',' << data::to_string(sa.sensor) << ',' << to_string(m.method) << ',' << sa.scans << ','
@@ -78,7 +78,7 @@ void accuracy_section(std::ostream& md, const std::string& dir, const BenchRun& 
         csv << ",,,";  // no valid scan: no number
       }
       csv << ',';
-      if (s.row_end) csv << s.valid_past_end;  // empty: no row end (the report marks a lower bound ">")
+      if (s.row_end.found) csv << s.row_end.valid_past_end;  // empty: no row end (the report marks a lower bound ">")
       csv << ',' << p.median << ',' << p.p95 << ',' << p.p99 << '\n';
       plot.series.push_back(make_series(to_string(m.method), m.s_true, m.y_error_cm, kColours[k++ % 6]));
       first = false;
