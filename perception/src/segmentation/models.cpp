@@ -25,6 +25,32 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr to_cloud(const std::vector<Eigen::Vector2d>&
   return cloud;
 }
 
+// Mean and principal axes of a point set: the one PCA behind a segment's
+// direction, a cluster's extent and its thickness.
+struct Spread {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  Eigen::Vector2d axis = Eigen::Vector2d::UnitX();  // major axis (unit)
+  Eigen::Vector2d variance = Eigen::Vector2d::Zero();  // eigenvalues of the scatter, ascending
+};
+
+Spread spread(const std::vector<Eigen::Vector2d>& pts) {
+  Spread out;
+  if (pts.empty()) return out;
+  for (const auto& p : pts) out.mean += p;
+  out.mean /= static_cast<double>(pts.size());
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (const auto& p : pts) cov += (p - out.mean) * (p - out.mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+  out.axis = eig.eigenvectors().col(1);
+  out.variance = eig.eigenvalues();
+  return out;
+}
+
+// Width / length (standard deviations across / along).
+double thinness(const Spread& s) {
+  return std::sqrt(std::max(s.variance(0), 0.0) / std::max(s.variance(1), 1e-12));
+}
+
 bool ransac_uncached(const std::vector<Eigen::Vector2d>& pts, int model, double threshold, double rmin, double rmax,
                      pcl::ModelCoefficients& coefficients, pcl::PointIndices& inliers) {
   pcl::SACSegmentation<pcl::PointXYZ> seg;  // seeded: deterministic
@@ -201,13 +227,10 @@ struct Face {
   int support = 0;
 };
 
-Face face_of(const std::vector<Eigen::Vector2d>& pts) {
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (const auto& p : pts) mean += p;
-  mean /= static_cast<double>(pts.size());
-  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-  for (const auto& p : pts) cov += (p - mean) * (p - mean).transpose();
-  const Eigen::Vector2d dir = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov).eigenvectors().col(1);
+// sp: spread(pts), passed in where the caller has it already.
+Face face_of(const std::vector<Eigen::Vector2d>& pts, const Spread& sp) {
+  const Eigen::Vector2d& mean = sp.mean;
+  const Eigen::Vector2d& dir = sp.axis;
   double lo = 1e18, hi = -1e18;
   for (const auto& p : pts) {
     lo = std::min(lo, (p - mean).dot(dir));
@@ -272,7 +295,7 @@ std::vector<Face> split_faces(const std::vector<Eigen::Vector2d>& cluster, const
       run.push_back(pts[idx]);
       used[idx] = true;
     }
-    faces.push_back(face_of(run));
+    faces.push_back(face_of(run, spread(run)));
     explained += run.size();
     std::vector<std::size_t> left;
     for (std::size_t k = 0; k < rest.size(); ++k) {
@@ -287,35 +310,22 @@ std::vector<Face> split_faces(const std::vector<Eigen::Vector2d>& cluster, const
   return faces;
 }
 
-double principal_extent(const std::vector<Eigen::Vector2d>& pts) {
-  const Face f = face_of(pts);
-  return (f.b - f.a).norm();
-}
-
-// Width / length (standard deviations across / along), as fit_structure.
-double thickness(const std::vector<Eigen::Vector2d>& pts) {
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (const auto& p : pts) mean += p;
-  mean /= static_cast<double>(pts.size());
-  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-  for (const auto& p : pts) cov += (p - mean) * (p - mean).transpose();
-  const Eigen::Vector2d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov).eigenvalues();
-  return std::sqrt(std::max(ev(0), 0.0) / std::max(ev(1), 1e-12));
-}
-
 }  // namespace
 
 std::vector<StructureModel> fit_structures(const std::vector<Eigen::Vector2d>& cluster,
                                            const Eigen::Vector2d& sensor, const ModelConfig& config) {
   // Only clusters too thick for one segment: a thin one (a wall, a hedge
   // face) keeps its one segment, so vegetation is not cut into faces.
-  if (config.split_max_segments >= 2 && cluster.size() >= 10 && principal_extent(cluster) > config.trunk_max_extent &&
-      thickness(cluster) > config.segment_max_thickness_ratio) {
-    const std::vector<Face> faces = split_faces(cluster, config);
-    if (!faces.empty()) {
-      std::vector<StructureModel> out;
-      for (const Face& f : faces) out.push_back(segment_model(f.a, f.b, f.support, config.segment_sample));
-      return out;
+  if (config.split_max_segments >= 2 && cluster.size() >= 10) {
+    const Spread sp = spread(cluster);
+    const Face whole = face_of(cluster, sp);
+    if ((whole.b - whole.a).norm() > config.trunk_max_extent && thinness(sp) > config.segment_max_thickness_ratio) {
+      const std::vector<Face> faces = split_faces(cluster, config);
+      if (!faces.empty()) {
+        std::vector<StructureModel> out;
+        for (const Face& f : faces) out.push_back(segment_model(f.a, f.b, f.support, config.segment_sample));
+        return out;
+      }
     }
   }
   return {fit_structure(cluster, sensor, config)};
@@ -326,13 +336,9 @@ StructureModel fit_structure(const std::vector<Eigen::Vector2d>& cluster, const 
   StructureModel m;
   m.support = static_cast<int>(cluster.size());
   if (cluster.empty()) return m;
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (const auto& p : cluster) mean += p;
-  mean /= static_cast<double>(cluster.size());
-  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-  for (const auto& p : cluster) cov += (p - mean) * (p - mean).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
-  const Eigen::Vector2d axis = eig.eigenvectors().col(1);
+  const Spread sp = spread(cluster);
+  const Eigen::Vector2d& mean = sp.mean;
+  const Eigen::Vector2d& axis = sp.axis;
   double lo = 0.0, hi = 0.0;
   for (const auto& p : cluster) {
     const double t = (p - mean).dot(axis);
@@ -342,8 +348,7 @@ StructureModel fit_structure(const std::vector<Eigen::Vector2d>& cluster, const 
 
   // A segment (wall, box, hedge face) is long AND thin; anything else is a
   // trunk, a post or a tree's blob of hits.
-  const double thin = std::sqrt(std::max(eig.eigenvalues()(0), 0.0) / std::max(eig.eigenvalues()(1), 1e-12));
-  if (hi - lo <= config.trunk_max_extent || thin > config.segment_max_thickness_ratio) {
+  if (hi - lo <= config.trunk_max_extent || thinness(sp) > config.segment_max_thickness_ratio) {
     m.kind = StructureModel::Kind::Trunk;
     const double depth_of_mean = (mean - sensor).norm();
     auto behind = [&](const Eigen::Vector2d& c) { return (c - sensor).norm() >= depth_of_mean - 0.02; };
