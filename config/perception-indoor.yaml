@@ -1,6 +1,6 @@
 # edgetrack perception configuration for indoor structures (boxes, walls,
 # shelf legs: the paper's indoor course), scan2edge/follow --config. It is
-# config/perception.yaml (the defaults) with six changes, all for what tree
+# config/perception.yaml (the defaults) with eight changes, all for what tree
 # rows do not have (docs/perception.md, "Indoor profile"); perception::
 # indoor_profile() is the same, and bench and `follow --world indoor` use it
 # when no --config is given:
@@ -16,7 +16,10 @@
 #    25.3 m); the rows' 10 m is for the few trunks left near a row's end;
 #  - selection.chain_bend_from_mean false: walls are straight between
 #    corners; with the rows' setting the sanitizer build (other rounding)
-#    left the circle of shelf legs by 0.5 m and stopped.
+#    left the circle of shelf legs by 0.5 m and stopped;
+#  - selection.chain_direction_from_previous false and filter.length 0:
+#    corners and side switches change the perceived structure for real;
+#    with either row setting the course stopped at an obstacle (19.9 m).
 # Every key not written here takes its default (config/perception.yaml).
 cluster:
   post_min_support: 8    # raw points that keep a cluster of < min_points columns (posts, legs)
@@ -28,3 +31,6 @@ map:
 selection:
   behind: 6.0            # structures round the corners passed stay out
   chain_bend_from_mean: false  # the chain's bend allowance from the end point
+  chain_direction_from_previous: false  # short chains step along the robot's heading
+filter:
+  length: 0.0            # no state filter

@@ -74,6 +74,7 @@ selection:
   chain_tolerance_per_m: 0.04  # ...plus this per metre of step...
   chain_min_radius: 20.0 # m: ...plus the bend of a row of this radius, the tightest expected (0: none)
   chain_bend_from_mean: true  # ((lever+step)^2 - lever^2)/(2R), lever = end point past the last points' mean (false: step^2/(2R))
+  chain_direction_from_previous: true  # a short chain steps along the previous edge, not the robot's heading
 fit:
   noise_sigma: 0.03      # m, scatter of edge points across the edge: sets the stiffness
   smoothing: -1.0        # < 0: from noise_sigma (docs/edge_fit.md)
@@ -99,3 +100,8 @@ validity:
   consensus_prior_angle: 0.1  # rad: ...and turns by at most this from it there (0: no angle gate)
   consensus_length: 5.0  # m: a vote weighs 1/(1+(x/L)^2), x along the robot: near trunks outvote far weeds (0: equal)
   consensus_max_curvature: 0.06  # 1/m: |2c| of the gate's quadratic at most (1.2x the tightest row, R 20 m; 0: 1/chain_min_radius)
+filter:                  # the row is static in odom: the previous state, carried along the new edge, is blended in
+  length: 0.3            # m of travel: weight exp(-travel/length) per scan (0: off; off without odometry)
+  time: 0.3              # s: ...or exp(-elapsed/time) if smaller (a standing robot follows its scans)
+  max_jump: 0.3          # m of y between the two: above, no blend (a new structure)
+  max_turn: 0.3          # rad of theta between them: above, no blend

@@ -132,6 +132,24 @@ TEST(Follow, WeedsAtTheRowEndDoNotTurnTheEdge) {
   EXPECT_LT(s.rms_theta, control::deg2rad(1.0));
 }
 
+// rows-arc seed 1 starts the skid 0.4 m off its offset, 2.5-3.5 m before
+// the first tree, with three trunks in view. Turning to reach the offset,
+// the robot looked 10 deg off the row; a one-trunk chain stepped along the
+// robot's heading, missed the next trunk, and the robot stopped before the
+// row (valid 7 % of the run). Short chains now step along the previous Γ.
+TEST(Follow, ARobotTurningAtTheRowStartKeepsTheRow) {
+  FollowConfig c = short_follow("rows-arc", control::RobotKind::SkidSteer, 40.0);
+  c.scenario = data::make_scenario("rows-arc", 1, std::nullopt, 40.0);
+  c.max_time = 10.0;  // s: the first 10 m
+  auto valid_fraction = [&](const FollowConfig& config) {
+    const auto log = run_follow(config);
+    std::size_t valid = 0;
+    for (const auto& f : log) valid += f.estimate.valid;
+    return log.empty() ? 0.0 : static_cast<double>(valid) / static_cast<double>(log.size());
+  };
+  EXPECT_GT(valid_fraction(c), 0.9);
+}
+
 TEST(Follow, RejectsAYdWhoseSignDisagreesWithTheWorld) {
   FollowConfig c = short_follow("rows-straight", control::RobotKind::SkidSteer, 12.0);
   c.y_d = +1.5;  // rows-straight follows a row on the left: y_d < 0

@@ -2,6 +2,7 @@
 // regression fails CI) and a defined outcome for each kind of bad input.
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -61,6 +62,7 @@ ep::ScanInput input(const ed::Frame& f, const std::vector<Eigen::Vector3f>* poin
 struct Errors {
   double rms_y = 0, rms_theta = 0, valid_fraction = 0;
   double valid_past_end = 0;  // m travelled past the last frame with a structure while still valid
+  double jitter_y = 0;        // RMS change of the y error between consecutive valid scans
 };
 
 Errors run(const Recorded& rec, ep::Method method, const ep::TrackerConfig& config = {}) {
@@ -68,8 +70,9 @@ Errors run(const Recorded& rec, ep::Method method, const ep::TrackerConfig& conf
   c.method = method;
   ep::EdgeTracker tracker(c, rec.scenario.sensor_pose, rec.scenario.lidar.kind == ed::SensorKind::Lidar3D);
   const Side piece = rec.sides.front();
-  double sy = 0, st = 0, travel = 0, structure_end = -1.0, last_valid = 0.0;
-  int scored = 0, valid = 0;
+  double sy = 0, st = 0, travel = 0, structure_end = -1.0, last_valid = 0.0, sj = 0;
+  int scored = 0, valid = 0, steps = 0;
+  std::optional<double> last_error;
   for (std::size_t i = 0; i < rec.frames.size(); ++i) {
     const auto& f = rec.frames[i];
     if (i > 0) travel += std::hypot(f.truth.x - rec.frames[i - 1].truth.x, f.truth.y - rec.frames[i - 1].truth.y);
@@ -78,9 +81,18 @@ Errors run(const Recorded& rec, ep::Method method, const ep::TrackerConfig& conf
     if (e.valid) last_valid = travel;
     if (travel < 2.0 || !f.frenet) continue;
     ++scored;
-    if (!e.valid) continue;
+    if (!e.valid) {
+      last_error.reset();
+      continue;
+    }
     ++valid;
-    sy += std::pow(e.state.y - f.frenet->y, 2);
+    const double error = e.state.y - f.frenet->y;
+    if (last_error) {
+      sj += std::pow(error - *last_error, 2);
+      ++steps;
+    }
+    last_error = error;
+    sy += error * error;
     st += std::pow(ec::wrap_angle(e.state.theta - f.frenet->theta), 2);
   }
   Errors out;
@@ -90,6 +102,7 @@ Errors run(const Recorded& rec, ep::Method method, const ep::TrackerConfig& conf
     out.rms_y = std::sqrt(sy / valid);
     out.rms_theta = std::sqrt(st / valid);
   }
+  if (steps) out.jitter_y = std::sqrt(sj / steps);
   return out;
 }
 
@@ -176,6 +189,21 @@ TEST(EdgeTracker, ValidEndsWithinAMetreOfTheLastTreeDespiteAWeedPastIt) {
 // trunk is 4.8 m on, 0.9 m off the line through the first two. Chaining
 // with a straight-line tolerance never found the row, so the robot never
 // started (README, closed loop).
+// The row is static in odom: blending the previous state, carried along the
+// new Γ, into each estimate (StateFilterConfig) damps the jumps between
+// near-tied selections and biases nothing (the robot's motion is exact).
+TEST(EdgeTracker, TheStateFilterDampsScanToScanJumpsWithoutBias) {
+  const Recorded rec = record("rows-noisy", 15.0);
+  ep::TrackerConfig off;
+  off.filter.length = 0.0;
+  const Errors raw = run(rec, ep::Method::EdgeTrack, off);
+  const Errors filtered = run(rec, ep::Method::EdgeTrack);
+  // Measured: jitter 5.5 -> 0.9 mm, y RMS 1.15 -> 0.99 cm.
+  EXPECT_LT(filtered.jitter_y, 0.7 * raw.jitter_y);
+  EXPECT_LT(filtered.rms_y, raw.rms_y + 0.002);
+  EXPECT_GE(filtered.valid_fraction, raw.valid_fraction);
+}
+
 TEST(EdgeTracker, FindsACurvedRowAcrossAMissingTreeFromTheFirstScan) {
   const ed::Scenario sc = ed::make_scenario("rows-arc", 2, std::nullopt, 40.0);
   ed::SequenceGenerator gen(sc);

@@ -24,6 +24,11 @@ TEST(TrackerConfig, ShippedFileEqualsTheDefaults) {
   EXPECT_DOUBLE_EQ(c.map.window, d.map.window);
   EXPECT_DOUBLE_EQ(c.selection.behind, d.selection.behind);
   EXPECT_EQ(c.selection.chain_bend_from_mean, d.selection.chain_bend_from_mean);
+  EXPECT_EQ(c.selection.chain_direction_from_previous, d.selection.chain_direction_from_previous);
+  EXPECT_DOUBLE_EQ(c.filter.length, d.filter.length);
+  EXPECT_DOUBLE_EQ(c.filter.time, d.filter.time);
+  EXPECT_DOUBLE_EQ(c.filter.max_jump, d.filter.max_jump);
+  EXPECT_DOUBLE_EQ(c.filter.max_turn, d.filter.max_turn);
   EXPECT_EQ(c.map.raw_points_per_voxel, d.map.raw_points_per_voxel);
   EXPECT_DOUBLE_EQ(c.ground.band_max, d.ground.band_max);
   EXPECT_DOUBLE_EQ(c.cluster.tolerance, d.cluster.tolerance);
@@ -73,6 +78,11 @@ TEST(TrackerConfig, IndoorProfileKeepsPostsAndDropsTheRowOnlyGates) {
   EXPECT_EQ(c.selection.chain_bend_from_mean, p.selection.chain_bend_from_mean);
   EXPECT_FALSE(c.selection.chain_bend_from_mean);
   EXPECT_TRUE(d.selection.chain_bend_from_mean);
+  EXPECT_EQ(c.selection.chain_direction_from_previous, p.selection.chain_direction_from_previous);
+  EXPECT_FALSE(c.selection.chain_direction_from_previous);
+  EXPECT_DOUBLE_EQ(c.filter.length, p.filter.length);
+  EXPECT_DOUBLE_EQ(c.filter.length, 0.0);
+  EXPECT_GT(d.filter.length, 0.0);
   EXPECT_EQ(c.model.split_max_segments, d.model.split_max_segments);
   EXPECT_DOUBLE_EQ(c.selection.turn_connect, d.selection.turn_connect);
   EXPECT_DOUBLE_EQ(c.cluster.tolerance, d.cluster.tolerance);
@@ -98,6 +108,8 @@ TEST(TrackerConfig, ErrorsNameTheField) {
   EXPECT_THAT(error_of("selection: {chain_min_radius: -5}\n"), HasSubstr("selection.chain_min_radius"));
   EXPECT_THAT(error_of("validity: {consensus_length: -1}\n"), HasSubstr("validity.consensus_length"));
   EXPECT_THAT(error_of("validity: {max_curvature: -0.1}\n"), HasSubstr("validity.max_curvature"));
+  EXPECT_THAT(error_of("filter: {length: -1}\n"), HasSubstr("filter.length"));
+  EXPECT_THAT(error_of("filter: {max_jump: 0}\n"), HasSubstr("filter.max_jump"));
   EXPECT_THAT(error_of("validity: {consensus_prior_gate: -1}\n"), HasSubstr("validity.consensus_prior_gate"));
   EXPECT_THAT(error_of("validity: {consensus_prior_angle: -0.1}\n"), HasSubstr("validity.consensus_prior_angle"));
   EXPECT_THAT(error_of("validity: {consensus_threshold: -0.1}\n"), HasSubstr("validity.consensus_threshold"));

@@ -66,6 +66,7 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
   using Selection = perception::SelectionConfig;
   using Fit = perception::EdgeFitConfig;
   using Validity = perception::ValidityConfig;
+  using Filter = perception::StateFilterConfig;
   read_section(r, root, "", c,
                {{"accumulate", &Root::accumulate},
                 {"roi_radius", &Root::roi_radius},
@@ -79,7 +80,7 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
                 {"model_max_points_3d", &Root::model_max_points_3d},
                 {"max_pose_jump", &Root::max_pose_jump},
                 {"line_threshold", &Root::line_threshold}},
-               {"method", "map", "ground", "cluster", "model", "selection", "fit", "validity"});
+               {"method", "map", "ground", "cluster", "model", "selection", "fit", "validity", "filter"});
   if (root["method"]) {
     try {
       c.method = perception::method_from_string(root["method"].as<std::string>());
@@ -183,6 +184,7 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
                   {"chain_tolerance_per_m", &Selection::chain_tolerance_per_m},
                   {"chain_min_radius", &Selection::chain_min_radius},
                   {"chain_bend_from_mean", &Selection::chain_bend_from_mean},
+                  {"chain_direction_from_previous", &Selection::chain_direction_from_previous},
                   {"lateral_margin", &Selection::lateral_margin},
                   {"ahead", &Selection::ahead},
                   {"behind", &Selection::behind},
@@ -240,6 +242,17 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
             "must be >= 0 (0: no angle gate)");
     require(r, v, "validity.consensus_max_curvature", c.validity.consensus_max_curvature >= 0.0,
             "must be >= 0 (0: 1 / selection.chain_min_radius)");
+  }
+  if (const YAML::Node f = root["filter"]) {
+    read_section(r, f, "filter", c.filter,
+                 {{"length", &Filter::length},
+                  {"time", &Filter::time},
+                  {"max_jump", &Filter::max_jump},
+                  {"max_turn", &Filter::max_turn}});
+    require(r, f, "filter.length", c.filter.length >= 0.0, "must be >= 0 m (0: off)");
+    require(r, f, "filter.time", c.filter.time > 0.0, "must be > 0 s");
+    require(r, f, "filter.max_jump", c.filter.max_jump > 0.0, "must be > 0 m");
+    require(r, f, "filter.max_turn", c.filter.max_turn > 0.0, "must be > 0 rad");
   }
   return c;
 }

@@ -208,6 +208,7 @@ EdgeTracker::EdgeTracker(const TrackerConfig& config, const data::Pose3& sensor_
 }
 
 void EdgeTracker::reset() {
+  has_filtered_ = false;
   map_.clear();
   has_last_ = tracking_ = has_s_ = false;
 }
@@ -335,6 +336,12 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureMode
     // Direction: principal axis of the last few points at this end (two
     // points alone turn a trunk centre's noise into a wrong heading).
     Eigen::Vector2d dir(forward ? 1.0 : -1.0, 0.0);
+    if (tracking && c.chain_direction_from_previous) {
+      const auto along = last_curve_.project({end_pt->p.x(), end_pt->p.y(), 0.0});
+      const double h = last_curve_.heading(along.state.s) - robot.yaw;
+      dir = Eigen::Vector2d(std::cos(h), std::sin(h));
+      if (dir.x() * (forward ? 1.0 : -1.0) < 0.0) dir = -dir;
+    }
     double lever = 0.0;  // m from the points' mean, where the axis is the row's tangent, to the end
     const std::size_t last = std::min<std::size_t>(n, 4);
     if (last >= 2) {
@@ -450,6 +457,36 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureMode
 }
 
 EdgeEstimate EdgeTracker::process(const ScanInput& in) {
+  EdgeEstimate out = estimate(in);
+  if (!out.valid) has_filtered_ = false;
+  return out;
+}
+
+void EdgeTracker::filter(EdgeEstimate& out, const EdgeFit& fit, const data::Pose2& robot, double stamp) {
+  const StateFilterConfig& c = config_.filter;
+  // Without odometry (accumulate off) the poses say nothing about motion.
+  if (!(c.length > 0.0) || !config_.accumulate) return;
+  if (has_filtered_) {
+    const control::FrenetState before =
+        fit.curve.project({filtered_pose_.x, filtered_pose_.y, filtered_pose_.yaw}).state;
+    const double dy = filtered_.y - before.y;
+    const double dtheta = std::remainder(filtered_.theta - before.theta, 2.0 * M_PI);
+    if (std::abs(dy) < c.max_jump && std::abs(dtheta) < c.max_turn) {
+      // By travel, and by time: a standing robot's state still follows its scans.
+      const double travel = std::hypot(robot.x - filtered_pose_.x, robot.y - filtered_pose_.y);
+      const double w = std::exp(-std::max(travel / c.length, (stamp - filtered_stamp_) / c.time));
+      out.state.y += w * dy;
+      out.state.theta = std::remainder(out.state.theta + w * dtheta, 2.0 * M_PI);
+      out.state.curvature += w * (filtered_.curvature - before.curvature);
+    }
+  }
+  has_filtered_ = true;
+  filtered_ = out.state;
+  filtered_pose_ = robot;
+  filtered_stamp_ = stamp;
+}
+
+EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
   EdgeEstimate out;
   out.stamp = in.stamp;
   auto clock = Clock::now();
@@ -679,6 +716,7 @@ EdgeEstimate EdgeTracker::process(const ScanInput& in) {
   } else {
     out.valid = true;
     out.state = proj.state;
+    filter(out, f, robot, in.stamp);
     out.state.s = s_out_;
     last_y_ = out.state.y;
     out.status = note + "ok";

@@ -51,6 +51,13 @@ struct SelectionConfig {
   // point's distance past that mean (false: step²/(2R) from the end point,
   // which stopped the chain at an S-curve's bend: noisy-2d 5.71 -> 2.27 cm).
   bool chain_bend_from_mean = true;
+  // While tracking, a chain end whose last points span too little for an
+  // axis of their own (a single seed, a start or a gap) steps along the
+  // previous Γ's direction there instead of the robot's heading: at a row's
+  // start a robot turning to reach its offset looked 10 deg off the row and
+  // lost it (closed loop, rows-arc seed 1, skid). No effect on scan2edge's
+  // suite (the robot drives along the row there).
+  bool chain_direction_from_previous = true;
 };
 
 struct ValidityConfig {
@@ -115,6 +122,22 @@ inline fusion::LocalMapConfig default_map() {
   return m;
 }
 
+// The row is static in odom, so consecutive estimates are looks at one
+// curve: the previous state, carried to this scan along the new Γ (the
+// previous pose projected on it), is blended into the new state with weight
+// exp(-travel / length) (or less, see time). Scan-to-scan jumps between near-tied selections
+// shrink; the robot's own motion adds no lag. A change larger than the
+// jumps below (a side switch, a new structure) passes unfiltered; an
+// invalid scan restarts the filter. Measured (README): 2D suite y RMS down
+// on 6 of 7 scenarios, held-out seeds 4.19 -> 3.79 cm mean; 0.5 m put
+// straight-2d's theta over 0.5 deg (acquisition lags).
+struct StateFilterConfig {
+  double length = 0.3;     // m of travel; 0: off (the indoor profile); off without odometry
+  double time = 0.3;       // s: the weight is exp(-max(travel / length, elapsed / time))
+  double max_jump = 0.3;   // m of y between the two looks: above, no blend
+  double max_turn = 0.3;   // rad of theta between them: above, no blend
+};
+
 struct TrackerConfig {
   Method method = Method::EdgeTrack;
   bool accumulate = true;       // false: scan by scan (odometry: false)
@@ -156,6 +179,7 @@ struct TrackerConfig {
   SelectionConfig selection{};
   EdgeFitConfig fit = default_fit();
   ValidityConfig validity{};
+  StateFilterConfig filter{};
 };
 
 // The indoor profile (config/perception-indoor.yaml holds the same): walls,
@@ -167,7 +191,10 @@ struct TrackerConfig {
 // the rows' 10 (walls round the corners passed bent Γ: course not completed),
 // and chains with the bend from the end point (walls are straight between
 // corners; with the rows' bend from the mean the sanitizer build, whose
-// rounding differs, left the shelf-leg circle by 0.5 m and stopped).
+// rounding differs, left the shelf-leg circle by 0.5 m and stopped). Short
+// chains step along the robot's heading and the state is not filtered: with
+// either row setting the course stopped at an obstacle (19.9 m of 25.3),
+// corners and side switches change the perceived structure legitimately.
 inline TrackerConfig indoor_profile(TrackerConfig base = {}) {
   base.map.ray_angle = 0.0;  // a ray to every hit: with one per direction cell the legs were lost
   base.cluster.post_min_support = 8;
@@ -175,6 +202,8 @@ inline TrackerConfig indoor_profile(TrackerConfig base = {}) {
   base.validity.max_curvature = 0.0;
   base.selection.behind = 6.0;
   base.selection.chain_bend_from_mean = false;
+  base.selection.chain_direction_from_previous = false;
+  base.filter.length = 0.0;
   return base;
 }
 
@@ -215,6 +244,8 @@ class EdgeTracker {
   const fusion::LocalMap& map() const { return map_; }  // for memory and soak reports
 
  private:
+  EdgeEstimate estimate(const ScanInput& scan);
+  void filter(EdgeEstimate& out, const EdgeFit& fit, const data::Pose2& robot, double stamp);
   std::vector<Eigen::Vector2d> select(const std::vector<StructureModel>& models, const data::Pose2& robot,
                                       control::Side side, double y_d) const;
   EdgeFit fit(const std::vector<Eigen::Vector2d>& points, const data::Pose2& robot) const;
@@ -235,6 +266,10 @@ class EdgeTracker {
   double last_y_ = 0.0;
   Eigen::Vector2d last_xy_ = Eigen::Vector2d::Zero();
   bool has_s_ = false;
+  bool has_filtered_ = false;       // filtered_ holds the last valid state
+  control::FrenetState filtered_{};
+  data::Pose2 filtered_pose_{};     // where the robot was then...
+  double filtered_stamp_ = 0.0;     // ...and when
 };
 
 }  // namespace edgetrack::perception
