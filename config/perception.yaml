@@ -101,7 +101,7 @@ validity:
   consensus_length: 5.0  # m: a vote weighs 1/(1+(x/L)^2), x along the robot: near trunks outvote far weeds (0: equal)
   consensus_max_curvature: 0.06  # 1/m: |2c| of the gate's quadratic at most (1.2x the tightest row, R 20 m; 0: 1/chain_min_radius)
 filter:                  # the row is static in odom: the previous state, carried along the new edge, is blended in
-  length: 0.3            # m of travel: weight exp(-travel/length) per scan (0: off; off without odometry)
+  length: 0.3            # m of travel: weight exp(-travel/length) per scan (0: off; none with accumulate false: no odometry)
   time: 0.3              # s: ...or exp(-elapsed/time) if smaller (a standing robot follows its scans)
   max_jump: 0.3          # m of y between the two: above, no blend (a new structure)
   max_turn: 0.3          # rad of theta between them: above, no blend

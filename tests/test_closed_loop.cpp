@@ -228,10 +228,11 @@ TEST(FourWheelSteering, ConstantRearSideslipGivesThePredictedOffset) {
 
 // Eq. (27) bounds θ̃_d from below (towards a structure on the right) only
 // where θ̃_d points at it, i.e. e_y > 0, y > y_d; the bound there is
-// -asin((y - T - a) / L1), and a <= 0.3 L1 for every curvature (Eq. 26). So
+// -asin((y - T - a) / L1), and a < 0.301 L1 for every curvature (Eq. 26). So
 // binding needs y_d < T + a + L1: 0.30 + 0.15 + 0.5 = 0.95 m for the skid
 // preset (necessary, not sufficient: α >= alpha_min keeps θ̃_d gentle). At the
-// paper's y_d = 1 m it never binds, whatever y >= 0.45 m, θ̃ and c(s); nearer
+// paper's y_d = 1 m it never binds, whatever y >= 0.45 m and c(s) (for the
+// skid-steer neither θ̃_d nor the bounds depend on θ̃); nearer
 // than that it may bind the other way, turning the robot away from a
 // structure it is about to touch. At y_d = 0.5 m the same sweep finds it binding.
 TEST(CollisionBound, TheSkidPresetAtOneMetreNeverBindsFromAwayOfTheStructure) {
@@ -242,13 +243,11 @@ TEST(CollisionBound, TheSkidPresetAtOneMetreNeverBindsFromAwayOfTheStructure) {
     int binds = 0;
     for (double y = 0.45; y <= 3.0; y += 0.01) {
       for (double k = -10.0; k <= 10.0; k += 0.05) {
-        for (double th = -1.2; th <= 1.2; th += 0.2) {
-          binds += ctl.step({0.0, y, th, k}, {}, 0.02).diagnostics.clamp != 0;
-        }
+        binds += ctl.step({0.0, y, 0.1, k}, {}, 0.02).diagnostics.clamp != 0;
       }
     }
     return binds;
   };
   EXPECT_EQ(bound_binds(1.0), 0);
-  EXPECT_GT(bound_binds(0.5), 100);
+  EXPECT_GT(bound_binds(0.5), 10);
 }

@@ -141,13 +141,17 @@ TEST(Follow, ARobotTurningAtTheRowStartKeepsTheRow) {
   FollowConfig c = short_follow("rows-arc", control::RobotKind::SkidSteer, 40.0);
   c.scenario = data::make_scenario("rows-arc", 1, std::nullopt, 40.0);
   c.max_time = 10.0;  // s: the first 10 m
-  auto valid_fraction = [&](const FollowConfig& config) {
-    const auto log = run_follow(config);
-    std::size_t valid = 0;
-    for (const auto& f : log) valid += f.estimate.valid;
-    return log.empty() ? 0.0 : static_cast<double>(valid) / static_cast<double>(log.size());
-  };
-  EXPECT_GT(valid_fraction(c), 0.9);
+  const auto log = run_follow(c);
+  ASSERT_FALSE(log.empty());
+  std::size_t valid = 0;
+  double travel = 0.0;
+  for (std::size_t i = 0; i < log.size(); ++i) {
+    valid += log[i].estimate.valid;
+    if (i > 0) travel += std::hypot(log[i].truth_pose.x - log[i - 1].truth_pose.x,
+                                    log[i].truth_pose.y - log[i - 1].truth_pose.y);
+  }
+  EXPECT_GT(static_cast<double>(valid) / static_cast<double>(log.size()), 0.9);
+  EXPECT_GT(travel, 8.0);  // it drove on along the row
 }
 
 TEST(Follow, RejectsAYdWhoseSignDisagreesWithTheWorld) {

@@ -63,6 +63,7 @@ struct Errors {
   double rms_y = 0, rms_theta = 0, valid_fraction = 0;
   double valid_past_end = 0;  // m travelled past the last frame with a structure while still valid
   double jitter_y = 0;        // RMS change of the y error between consecutive valid scans
+  double mean_y = 0;          // mean y error (bias)
 };
 
 Errors run(const Recorded& rec, ep::Method method, const ep::TrackerConfig& config = {}) {
@@ -73,13 +74,17 @@ Errors run(const Recorded& rec, ep::Method method, const ep::TrackerConfig& conf
   double sy = 0, st = 0, travel = 0, structure_end = -1.0, last_valid = 0.0, sj = 0;
   int scored = 0, valid = 0, steps = 0;
   std::optional<double> last_error;
+  double out_mean = 0.0;
   for (std::size_t i = 0; i < rec.frames.size(); ++i) {
     const auto& f = rec.frames[i];
     if (i > 0) travel += std::hypot(f.truth.x - rec.frames[i - 1].truth.x, f.truth.y - rec.frames[i - 1].truth.y);
     const auto e = tracker.process(input(f, &f.points, piece.side, piece.y_d));
     if (f.frenet) structure_end = travel;
     if (e.valid) last_valid = travel;
-    if (travel < 2.0 || !f.frenet) continue;
+    if (travel < 2.0 || !f.frenet) {
+      last_error.reset();
+      continue;
+    }
     ++scored;
     if (!e.valid) {
       last_error.reset();
@@ -92,6 +97,7 @@ Errors run(const Recorded& rec, ep::Method method, const ep::TrackerConfig& conf
       ++steps;
     }
     last_error = error;
+    out_mean += error;
     sy += error * error;
     st += std::pow(ec::wrap_angle(e.state.theta - f.frenet->theta), 2);
   }
@@ -101,6 +107,7 @@ Errors run(const Recorded& rec, ep::Method method, const ep::TrackerConfig& conf
   if (valid) {
     out.rms_y = std::sqrt(sy / valid);
     out.rms_theta = std::sqrt(st / valid);
+    out.mean_y = out_mean / valid;
   }
   if (steps) out.jitter_y = std::sqrt(sj / steps);
   return out;
@@ -185,10 +192,6 @@ TEST(EdgeTracker, ValidEndsWithinAMetreOfTheLastTreeDespiteAWeedPastIt) {
   EXPECT_LE(e.valid_past_end, 1.0);
 }
 
-// rows-arc seed 2 starts beside a missing tree on the clothoid: the next
-// trunk is 4.8 m on, 0.9 m off the line through the first two. Chaining
-// with a straight-line tolerance never found the row, so the robot never
-// started (README, closed loop).
 // The row is static in odom: blending the previous state, carried along the
 // new Γ, into each estimate (StateFilterConfig) damps the jumps between
 // near-tied selections and biases nothing (the robot's motion is exact).
@@ -201,9 +204,14 @@ TEST(EdgeTracker, TheStateFilterDampsScanToScanJumpsWithoutBias) {
   // Measured: jitter 5.5 -> 0.9 mm, y RMS 1.15 -> 0.99 cm.
   EXPECT_LT(filtered.jitter_y, 0.7 * raw.jitter_y);
   EXPECT_LT(filtered.rms_y, raw.rms_y + 0.002);
+  EXPECT_NEAR(filtered.mean_y, raw.mean_y, 0.003);
   EXPECT_GE(filtered.valid_fraction, raw.valid_fraction);
 }
 
+// rows-arc seed 2 starts beside a missing tree on the clothoid: the next
+// trunk is 4.8 m on, 0.9 m off the line through the first two. Chaining
+// with a straight-line tolerance never found the row, so the robot never
+// started (README, closed loop).
 TEST(EdgeTracker, FindsACurvedRowAcrossAMissingTreeFromTheFirstScan) {
   const ed::Scenario sc = ed::make_scenario("rows-arc", 2, std::nullopt, 40.0);
   ed::SequenceGenerator gen(sc);

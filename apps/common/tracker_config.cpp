@@ -249,8 +249,9 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
                   {"time", &Filter::time},
                   {"max_jump", &Filter::max_jump},
                   {"max_turn", &Filter::max_turn}});
-    require(r, f, "filter.length", c.filter.length >= 0.0, "must be >= 0 m (0: off)");
-    require(r, f, "filter.time", c.filter.time > 0.0, "must be > 0 s");
+    require(r, f, "filter.length", c.filter.length >= 0.0 && c.filter.length <= 10.0,
+            "must be in [0, 10] m (0: off; longer: the state stops following the scans)");
+    require(r, f, "filter.time", c.filter.time > 0.0 && c.filter.time <= 10.0, "must be in (0, 10] s");
     require(r, f, "filter.max_jump", c.filter.max_jump > 0.0, "must be > 0 m");
     require(r, f, "filter.max_turn", c.filter.max_turn > 0.0, "must be > 0 rad");
   }

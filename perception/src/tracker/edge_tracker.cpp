@@ -462,11 +462,12 @@ EdgeEstimate EdgeTracker::process(const ScanInput& in) {
   return out;
 }
 
-void EdgeTracker::filter(EdgeEstimate& out, const EdgeFit& fit, const data::Pose2& robot, double stamp) {
+void EdgeTracker::filter(EdgeEstimate& out, const EdgeFit& fit, const data::Pose2& robot, double stamp,
+                         control::Side side) {
   const StateFilterConfig& c = config_.filter;
   // Without odometry (accumulate off) the poses say nothing about motion.
   if (!(c.length > 0.0) || !config_.accumulate) return;
-  if (has_filtered_) {
+  if (has_filtered_ && side == filtered_side_) {
     const control::FrenetState before =
         fit.curve.project({filtered_pose_.x, filtered_pose_.y, filtered_pose_.yaw}).state;
     const double dy = filtered_.y - before.y;
@@ -484,6 +485,7 @@ void EdgeTracker::filter(EdgeEstimate& out, const EdgeFit& fit, const data::Pose
   filtered_ = out.state;
   filtered_pose_ = robot;
   filtered_stamp_ = stamp;
+  filtered_side_ = side;
 }
 
 EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
@@ -716,7 +718,7 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
   } else {
     out.valid = true;
     out.state = proj.state;
-    filter(out, f, robot, in.stamp);
+    filter(out, f, robot, in.stamp, in.side);
     out.state.s = s_out_;
     last_y_ = out.state.y;
     out.status = note + "ok";

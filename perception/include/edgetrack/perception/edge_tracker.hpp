@@ -127,12 +127,13 @@ inline fusion::LocalMapConfig default_map() {
 // previous pose projected on it), is blended into the new state with weight
 // exp(-travel / length) (or less, see time). Scan-to-scan jumps between near-tied selections
 // shrink; the robot's own motion adds no lag. A change larger than the
-// jumps below (a side switch, a new structure) passes unfiltered; an
-// invalid scan restarts the filter. Measured (README): 2D suite y RMS down
-// on 6 of 7 scenarios, held-out seeds 4.19 -> 3.79 cm mean; 0.5 m put
+// jumps below (a new structure) or a side switch passes unfiltered; an
+// invalid scan restarts the filter; with accumulate false (scan2edge and
+// replay without odometry) there is none. Measured (README): 2D suite y RMS down
+// on 6 of 7 scenarios, held-out seeds 4.19 -> 3.81 cm mean; 0.5 m put
 // straight-2d's theta over 0.5 deg (acquisition lags).
 struct StateFilterConfig {
-  double length = 0.3;     // m of travel; 0: off (the indoor profile); off without odometry
+  double length = 0.3;     // m of travel; 0: off (the indoor profile); off with accumulate false
   double time = 0.3;       // s: the weight is exp(-max(travel / length, elapsed / time))
   double max_jump = 0.3;   // m of y between the two looks: above, no blend
   double max_turn = 0.3;   // rad of theta between them: above, no blend
@@ -223,7 +224,8 @@ struct StageTimes {  // ms
 struct EdgeEstimate {
   double stamp = 0.0;
   bool valid = false;
-  control::FrenetState state{};  // meaningful only when valid
+  control::FrenetState state{};  // meaningful only when valid; filtered (StateFilterConfig), so it is not
+                                 // exactly the projection on `curve`, the raw fit of this scan
   double confidence = 0.0;       // 0..1
   std::string status;            // "ok" or why not valid
   bool has_curve = false;
@@ -245,7 +247,7 @@ class EdgeTracker {
 
  private:
   EdgeEstimate estimate(const ScanInput& scan);
-  void filter(EdgeEstimate& out, const EdgeFit& fit, const data::Pose2& robot, double stamp);
+  void filter(EdgeEstimate& out, const EdgeFit& fit, const data::Pose2& robot, double stamp, control::Side side);
   std::vector<Eigen::Vector2d> select(const std::vector<StructureModel>& models, const data::Pose2& robot,
                                       control::Side side, double y_d) const;
   EdgeFit fit(const std::vector<Eigen::Vector2d>& points, const data::Pose2& robot) const;
@@ -269,7 +271,8 @@ class EdgeTracker {
   bool has_filtered_ = false;       // filtered_ holds the last valid state
   control::FrenetState filtered_{};
   data::Pose2 filtered_pose_{};     // where the robot was then...
-  double filtered_stamp_ = 0.0;     // ...and when
+  double filtered_stamp_ = 0.0;     // ...and when, following which side
+  control::Side filtered_side_ = control::Side::Left;
 };
 
 }  // namespace edgetrack::perception
