@@ -18,12 +18,22 @@
 namespace edgetrack::apps {
 namespace {
 
-FollowConfig short_follow(const std::string& world, control::RobotKind kind, double length) {
+FollowConfig short_follow(const std::string& world, control::RobotKind kind, double length, unsigned seed = 3) {
   FollowConfig c;
-  c.scenario = data::make_scenario(world, 3, std::nullopt, length);
+  c.scenario = data::make_scenario(world, seed, std::nullopt, length);
   c.robot = data::robot_preset(kind);
   c.robot.controller.v_desired = 1.0;
   return c;
+}
+
+// True distance driven up to each step, m.
+std::vector<double> true_travel(const std::vector<FollowStep>& log) {
+  std::vector<double> out(log.size(), 0.0);
+  for (std::size_t i = 1; i < log.size(); ++i) {
+    const auto& p = log[i - 1].truth_pose;
+    out[i] = out[i - 1] + std::hypot(log[i].truth_pose.x - p.x, log[i].truth_pose.y - p.y);
+  }
+  return out;
 }
 
 void expect_finite_commands(const std::vector<FollowStep>& log) {
@@ -100,14 +110,11 @@ TEST(Follow, StopsAtTheEndOfTheRow) {
 TEST(Follow, ValidEndsWithinAMetreOfTheLastTrunk) {
   FollowConfig c = short_follow("rows-end", control::RobotKind::FourWheelSteering, 10.0);
   const auto log = run_follow(c);
-  double travel = 0.0, structure_end = -1.0, last_valid = 0.0;
+  const std::vector<double> travel = true_travel(log);
+  double structure_end = -1.0, last_valid = 0.0;
   for (std::size_t i = 0; i < log.size(); ++i) {
-    if (i > 0) {
-      const auto& p = log[i - 1].truth_pose;
-      travel += std::hypot(log[i].truth_pose.x - p.x, log[i].truth_pose.y - p.y);
-    }
-    if (log[i].truth) structure_end = travel;
-    if (log[i].estimate.valid) last_valid = travel;
+    if (log[i].truth) structure_end = travel[i];
+    if (log[i].estimate.valid) last_valid = travel[i];
   }
   ASSERT_GE(structure_end, 0.0);
   ASSERT_FALSE(log.back().truth.has_value()) << "the run must pass the row's last trunk";
@@ -138,20 +145,14 @@ TEST(Follow, WeedsAtTheRowEndDoNotTurnTheEdge) {
 // robot's heading, missed the next trunk, and the robot stopped before the
 // row (valid 7 % of the run). Short chains now step along the previous Γ.
 TEST(Follow, ARobotTurningAtTheRowStartKeepsTheRow) {
-  FollowConfig c = short_follow("rows-arc", control::RobotKind::SkidSteer, 40.0);
-  c.scenario = data::make_scenario("rows-arc", 1, std::nullopt, 40.0);
+  FollowConfig c = short_follow("rows-arc", control::RobotKind::SkidSteer, 40.0, 1);
   c.max_time = 10.0;  // s: the first 10 m
   const auto log = run_follow(c);
   ASSERT_FALSE(log.empty());
   std::size_t valid = 0;
-  double travel = 0.0;
-  for (std::size_t i = 0; i < log.size(); ++i) {
-    valid += log[i].estimate.valid;
-    if (i > 0) travel += std::hypot(log[i].truth_pose.x - log[i - 1].truth_pose.x,
-                                    log[i].truth_pose.y - log[i - 1].truth_pose.y);
-  }
+  for (const auto& f : log) valid += f.estimate.valid;
   EXPECT_GT(static_cast<double>(valid) / static_cast<double>(log.size()), 0.9);
-  EXPECT_GT(travel, 8.0);  // it drove on along the row
+  EXPECT_GT(true_travel(log).back(), 8.0);  // it drove on along the row
 }
 
 TEST(Follow, RejectsAYdWhoseSignDisagreesWithTheWorld) {

@@ -43,11 +43,6 @@ struct EdgeLine {
   double s = 0.0;  // the estimate's s at the foot
 };
 
-// From the estimate's state, not its curve: the state is filtered
-// (perception::StateFilterConfig) and is what the controller is fed, so
-// coasting on the line continues it without a jump.
-EdgeLine line_of(const perception::EdgeEstimate& e, const data::Pose2& robot);
-
 // Frenet state of `robot` with respect to the line (curvature 0).
 control::FrenetState on_line(const EdgeLine& l, const data::Pose2& robot) {
   const Eigen::Vector2d t(std::cos(l.heading), std::sin(l.heading));
@@ -63,6 +58,9 @@ EdgeLine true_line(const control::FrenetState& truth, const data::Pose2& robot) 
   return {Eigen::Vector2d(robot.x, robot.y) - truth.y * n, h, truth.s};
 }
 
+// From the estimate's state, not its curve: the state is filtered
+// (perception::StateFilterConfig) and is what the controller is fed, so
+// coasting on the line continues it without a jump.
 EdgeLine line_of(const perception::EdgeEstimate& e, const data::Pose2& robot) { return true_line(e.state, robot); }
 
 // Occupied map points (odom) in the stop zone: the footprint (from `back`

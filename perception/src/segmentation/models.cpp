@@ -310,33 +310,11 @@ std::vector<Face> split_faces(const std::vector<Eigen::Vector2d>& cluster, const
   return faces;
 }
 
-}  // namespace
-
-std::vector<StructureModel> fit_structures(const std::vector<Eigen::Vector2d>& cluster,
-                                           const Eigen::Vector2d& sensor, const ModelConfig& config) {
-  // Only clusters too thick for one segment: a thin one (a wall, a hedge
-  // face) keeps its one segment, so vegetation is not cut into faces.
-  if (config.split_max_segments >= 2 && cluster.size() >= 10) {
-    const Spread sp = spread(cluster);
-    const Face whole = face_of(cluster, sp);
-    if ((whole.b - whole.a).norm() > config.trunk_max_extent && thinness(sp) > config.segment_max_thickness_ratio) {
-      const std::vector<Face> faces = split_faces(cluster, config);
-      if (!faces.empty()) {
-        std::vector<StructureModel> out;
-        for (const Face& f : faces) out.push_back(segment_model(f.a, f.b, f.support, config.segment_sample));
-        return out;
-      }
-    }
-  }
-  return {fit_structure(cluster, sensor, config)};
-}
-
-StructureModel fit_structure(const std::vector<Eigen::Vector2d>& cluster, const Eigen::Vector2d& sensor,
-                             const ModelConfig& config) {
+// sp: spread(cluster), cluster not empty.
+StructureModel fit_with_spread(const std::vector<Eigen::Vector2d>& cluster, const Spread& sp,
+                               const Eigen::Vector2d& sensor, const ModelConfig& config) {
   StructureModel m;
   m.support = static_cast<int>(cluster.size());
-  if (cluster.empty()) return m;
-  const Spread sp = spread(cluster);
   const Eigen::Vector2d& mean = sp.mean;
   const Eigen::Vector2d& axis = sp.axis;
   double lo = 0.0, hi = 0.0;
@@ -407,6 +385,34 @@ StructureModel fit_structure(const std::vector<Eigen::Vector2d>& cluster, const 
     hi = std::max(hi, t);
   }
   return segment_model(origin + lo * dir, origin + hi * dir, m.support, config.segment_sample);
+}
+
+}  // namespace
+
+std::vector<StructureModel> fit_structures(const std::vector<Eigen::Vector2d>& cluster,
+                                           const Eigen::Vector2d& sensor, const ModelConfig& config) {
+  if (cluster.empty()) return {StructureModel{}};
+  const Spread sp = spread(cluster);  // one PCA for the split test and the model
+  // Only clusters too thick for one segment: a thin one (a wall, a hedge
+  // face) keeps its one segment, so vegetation is not cut into faces.
+  if (config.split_max_segments >= 2 && cluster.size() >= 10) {
+    const Face whole = face_of(cluster, sp);
+    if ((whole.b - whole.a).norm() > config.trunk_max_extent && thinness(sp) > config.segment_max_thickness_ratio) {
+      const std::vector<Face> faces = split_faces(cluster, config);
+      if (!faces.empty()) {
+        std::vector<StructureModel> out;
+        for (const Face& f : faces) out.push_back(segment_model(f.a, f.b, f.support, config.segment_sample));
+        return out;
+      }
+    }
+  }
+  return {fit_with_spread(cluster, sp, sensor, config)};
+}
+
+StructureModel fit_structure(const std::vector<Eigen::Vector2d>& cluster, const Eigen::Vector2d& sensor,
+                             const ModelConfig& config) {
+  if (cluster.empty()) return {};
+  return fit_with_spread(cluster, spread(cluster), sensor, config);
 }
 
 }  // namespace edgetrack::perception

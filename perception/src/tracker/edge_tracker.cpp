@@ -208,7 +208,7 @@ EdgeTracker::EdgeTracker(const TrackerConfig& config, const data::Pose3& sensor_
 }
 
 void EdgeTracker::reset() {
-  has_filtered_ = false;
+  filtered_.reset();
   map_.clear();
   has_last_ = tracking_ = has_s_ = false;
 }
@@ -458,7 +458,7 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureMode
 
 EdgeEstimate EdgeTracker::process(const ScanInput& in) {
   EdgeEstimate out = estimate(in);
-  if (!out.valid) has_filtered_ = false;
+  if (!out.valid) filtered_.reset();
   return out;
 }
 
@@ -467,25 +467,21 @@ void EdgeTracker::filter(EdgeEstimate& out, const EdgeFit& fit, const data::Pose
   const StateFilterConfig& c = config_.filter;
   // Without odometry (accumulate off) the poses say nothing about motion.
   if (!(c.length > 0.0) || !config_.accumulate) return;
-  if (has_filtered_ && side == filtered_side_) {
-    const control::FrenetState before =
-        fit.curve.project({filtered_pose_.x, filtered_pose_.y, filtered_pose_.yaw}).state;
-    const double dy = filtered_.y - before.y;
-    const double dtheta = std::remainder(filtered_.theta - before.theta, 2.0 * M_PI);
+  if (filtered_ && side == filtered_->side) {
+    const Filtered& prev = *filtered_;
+    const control::FrenetState before = fit.curve.project({prev.pose.x, prev.pose.y, prev.pose.yaw}).state;
+    const double dy = prev.state.y - before.y;
+    const double dtheta = std::remainder(prev.state.theta - before.theta, 2.0 * M_PI);
     if (std::abs(dy) < c.max_jump && std::abs(dtheta) < c.max_turn) {
       // By travel, and by time: a standing robot's state still follows its scans.
-      const double travel = std::hypot(robot.x - filtered_pose_.x, robot.y - filtered_pose_.y);
-      const double w = std::exp(-std::max(travel / c.length, (stamp - filtered_stamp_) / c.time));
+      const double travel = std::hypot(robot.x - prev.pose.x, robot.y - prev.pose.y);
+      const double w = std::exp(-std::max(travel / c.length, (stamp - prev.stamp) / c.time));
       out.state.y += w * dy;
       out.state.theta = std::remainder(out.state.theta + w * dtheta, 2.0 * M_PI);
-      out.state.curvature += w * (filtered_.curvature - before.curvature);
+      out.state.curvature += w * (prev.state.curvature - before.curvature);
     }
   }
-  has_filtered_ = true;
-  filtered_ = out.state;
-  filtered_pose_ = robot;
-  filtered_stamp_ = stamp;
-  filtered_side_ = side;
+  filtered_ = Filtered{out.state, robot, stamp, side};
 }
 
 EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {

@@ -1,6 +1,7 @@
 #pragma once
 // The one facade of perception: a stamped scan and its odometry pose in, the
 // edge Γ and the Frenet state of the reference point out. apps/ stays short.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -268,11 +269,13 @@ class EdgeTracker {
   double last_y_ = 0.0;
   Eigen::Vector2d last_xy_ = Eigen::Vector2d::Zero();
   bool has_s_ = false;
-  bool has_filtered_ = false;       // filtered_ holds the last valid state
-  control::FrenetState filtered_{};
-  data::Pose2 filtered_pose_{};     // where the robot was then...
-  double filtered_stamp_ = 0.0;     // ...and when, following which side
-  control::Side filtered_side_ = control::Side::Left;
+  struct Filtered {  // the last valid (filtered) state, where and when the robot was, and its side
+    control::FrenetState state;
+    data::Pose2 pose;
+    double stamp;
+    control::Side side;
+  };
+  std::optional<Filtered> filtered_;  // empty: no filter history (start, reset, invalid scan)
 };
 
 }  // namespace edgetrack::perception
