@@ -1,6 +1,6 @@
 # edgetrack perception configuration for indoor structures (boxes, walls,
 # shelf legs: the paper's indoor course), scan2edge/follow --config. It is
-# config/perception.yaml (the defaults) with eight changes, all for what tree
+# config/perception.yaml (the defaults) with nine changes, all for what tree
 # rows do not have (docs/perception.md, "Indoor profile"); perception::
 # indoor_profile() is the same, and bench and `follow --world indoor` use it
 # when no --config is given:
@@ -19,7 +19,9 @@
 #    left the circle of shelf legs by 0.5 m and stopped;
 #  - selection.chain_direction_from_previous false and filter.length 0:
 #    corners and side switches change the perceived structure for real;
-#    with either row setting the course stopped at an obstacle (19.9 m).
+#    with either row setting the course stopped at an obstacle (19.9 m);
+#  - fit.robust_weights false: at a wall's 90-degree corner Tukey weights
+#    drop the corner's own points and the curve cuts it by 1 m, not 0.6.
 # Every key not written here takes its default (config/perception.yaml).
 cluster:
   post_min_support: 8    # raw points that keep a cluster of < min_points columns (posts, legs)
@@ -34,3 +36,5 @@ selection:
   chain_direction_from_previous: false  # short chains step along the robot's heading
 filter:
   length: 0.0            # no state filter
+fit:
+  robust_weights: false  # corner points keep their pull

@@ -146,7 +146,9 @@ TEST(EdgeTrackerSuite, CurvedRowWithinLooseBounds) {
 // consensus quadratic bounded at exactly that curvature (0.05 1/m), noise
 // bending it a little further cut the row's own trunks: 4.97 cm / 1.91 deg;
 // with the 1.2x margin 3.58 cm / 1.36 deg. With today's whole gate: 2.97 cm
-// / 1.09 deg, and 4.29 cm / 1.83 deg with the bound at 0.05 (README).
+// / 1.09 deg, and 4.29 cm / 1.83 deg with the bound at 0.05 (README). Since
+// session 8's edge fit (initial fits down to 2 m, Tukey weights) the cut
+// trunks cost less: 2.01 cm here, 2.13 cm with the bound at 0.05.
 TEST(EdgeTrackerSuite, SCurveWithinLooseBounds) {
   const Recorded rec = suite_entry("scurve-2d");
   const Errors e = run(rec, ep::Method::EdgeTrack);
@@ -155,7 +157,7 @@ TEST(EdgeTrackerSuite, SCurveWithinLooseBounds) {
   EXPECT_LE(e.rms_theta, ec::deg2rad(2.0));
   ep::TrackerConfig at_the_row;
   at_the_row.validity.consensus_max_curvature = 0.05;
-  EXPECT_GT(run(rec, ep::Method::EdgeTrack, at_the_row).rms_y, 1.2 * e.rms_y);
+  EXPECT_GT(run(rec, ep::Method::EdgeTrack, at_the_row).rms_y, 1.03 * e.rms_y);
 }
 
 // A 3D LiDAR on the suite's vineyard slope (8 % x 4 %, 5 cm roughness,

@@ -1,5 +1,6 @@
 // fit_edge_curve: order -> robust penalised spline -> arc-length samples.
 #include <algorithm>
+#include <cstddef>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -39,8 +40,22 @@ void check(const EdgeFitConfig& c) {
   require(c.min_points >= 3, "min_points (must be >= 3)");
 }
 
-// Stiffness of the first, robust fit through the ordered nodes (m).
-constexpr double kInitialBandwidth = 8.0;
+// Stiffness of the first, robust fits through the ordered nodes (m), one
+// Tukey reweighting each: stiff first, so a detour of the MST path is judged
+// against a curve that cannot follow it; 2 m last, so an S-curve's far ends
+// (0.3 m off a quadratic over 20 m of row) do not inflate the robust scale
+// and hide the outliers near the robot.
+constexpr double kInitialBandwidths[] = {8.0, 4.0, 2.0, 2.0};
+// Tukey biweight constant (95 % efficiency under Gaussian noise).
+constexpr double kTukey = 4.685;
+// Fewest inliers for Tukey weights: the MAD of fewer residuals is too rough a
+// scale (of 4 it is the second largest), and a row's thin stretch with 3-4
+// trunks then lost one to its weight (closed loop, rows-arc car seed 4: the
+// estimate 24 cm off for 3 m).
+constexpr std::ptrdiff_t kMinWeightedPoints = 10;
+// Weight of a point inside the outlier gate but beyond the Tukey constant
+// (only when outlier_min exceeds it): kept in the system, barely.
+constexpr double kMinWeight = 1e-6;
 // Measure-gate-refit rounds at most; 3 when the inliers settle at once.
 constexpr int kMaxRounds = 6;
 // m; a point may precede its predecessor on the reference arc by this much
@@ -85,9 +100,10 @@ EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points,
   auto lambda_for = [](double h, double density) { return density * std::pow(h, 6.0); };
 
   // 2. Initial curve through the path nodes (weighted by their point count),
-  //    stiff (h = 8 m) and robust: Tukey-biweight IRLS (Beaton & Tukey 1974).
-  //    The MST path may detour through a few far-row points when their
-  //    spacing is like the row's; a stiff robust fit does not follow them.
+  //    graduated from stiff (h = 8 m) to 2 m, and robust: Tukey-biweight
+  //    IRLS (Beaton & Tukey 1974). The MST path may detour through a few
+  //    far-row points when their spacing is like the row's; a stiff robust
+  //    fit does not follow them.
   const double path_len = ord.node_u.back();
   if (!(path_len > 2.0 * config.knot_spacing))
     return invalid("degenerate: points span less than two knots");
@@ -96,35 +112,39 @@ EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points,
   const double node_density = wsum / path_len;
   std::vector<double> node_w = ord.node_w;
   detail::SplineSolve fit;
-  for (int it = 0; it < 4; ++it) {
+  for (const double h : kInitialBandwidths) {
     fit = detail::fit_smoothing_spline(ord.node_u, ord.nodes, node_w, 0.0, path_len,
-                                       config.knot_spacing,
-                                       lambda_for(kInitialBandwidth, node_density), 0.0, -1.0);
+                                       config.knot_spacing, lambda_for(h, node_density), 0.0, -1.0);
     if (fit.spline.empty()) return invalid("degenerate: initial spline is singular");
+    // Residuals at the nodes' feet (normal distances): the chord-length
+    // parameter of a node after a zigzag of the MST path through outliers is
+    // shifted along the edge, and that shift is not a misfit.
     std::vector<double> res(ord.nodes.size());
     for (std::size_t k = 0; k < ord.nodes.size(); ++k) {
-      Eigen::Vector2d r;
-      fit.spline.eval(ord.node_u[k], &r);
-      res[k] = (ord.nodes[k] - r).norm();
+      const double u = fit.spline.foot(ord.nodes[k], ord.node_u[k]);
+      Eigen::Vector2d r, d1;
+      fit.spline.eval(u, &r, &d1);
+      const double over = u - std::clamp(u, fit.spline.u0(), fit.spline.u1());
+      res[k] = (ord.nodes[k] - (r + over * d1)).norm();
     }
-    const double c = 4.685 * std::max(sigma, 1.4826 * median(res));  // 95 % efficiency constant
+    const double c = kTukey * std::max(sigma, 1.4826 * median(res));
     for (std::size_t k = 0; k < ord.nodes.size(); ++k) {
       const double t = res[k] / c;
       node_w[k] = t < 1.0 ? ord.node_w[k] * (1.0 - t * t) * (1.0 - t * t) : 0.0;
     }
   }
 
-  // 3. Robust refit of all points: foot parameters, outlier gate, Reinsch
-  //    stiffness above a floor that halves each round from 2 m down to
-  //    min_bandwidth (graduated: outliers are judged against a stiff curve
-  //    first, corners regain their points once the curve may bend).
+  // 3. Robust refit of all points: foot parameters, outlier gate, Tukey
+  //    weights, Reinsch stiffness above a floor that halves each round from
+  //    1 m down to min_bandwidth (graduated: outliers are judged against a
+  //    stiffer curve first, corners regain their points once it may bend).
   std::vector<double> u_est = ord.point_u;
   std::vector<double> u_in, w_in;
   std::vector<Eigen::Vector2d> p_in;
   std::vector<double> dist(pts.size());
   std::vector<char> inlier(pts.size(), 0), prev_inlier;
   double ua = 0.0, ub = 0.0;
-  double floor_h = std::max(config.min_bandwidth, 0.25 * kInitialBandwidth);
+  double floor_h = std::max(config.min_bandwidth, 0.5 * kInitialBandwidths[3]);
   bool fitted_at_floor = false;
   for (int round = 0; round < kMaxRounds; ++round) {
     std::vector<double> dists;
@@ -153,6 +173,9 @@ EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points,
     for (std::size_t i = 0; i < pts.size(); ++i) {
       inlier[i] = dist[i] <= gate;
     }
+    const bool weighted =
+        config.robust_weights &&
+        std::count(inlier.begin(), inlier.end(), 1) >= kMinWeightedPoints;
     // Converged: the current fit was made at the floor from exactly these
     // inliers (and dist holds their residuals to it).
     if (fitted_at_floor && inlier == prev_inlier) break;
@@ -161,7 +184,16 @@ EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points,
       if (!inlier[i]) continue;
       u_in.push_back(u_est[i]);
       p_in.push_back(pts[i]);
-      w_in.push_back(1.0);
+      // Tukey weights within the gate: a weed 3 sigma off the curve pulls a
+      // third as hard as a trunk on it, and Reinsch's target below counts it
+      // as a third of a point, so it cannot buy the curve the flexibility to
+      // reach it (with unit weights, 3 weeds among 10 trunks did).
+      // Off for walls with corners: there the true points the C2 curve cannot
+      // reach lose their pull, and the corner is cut by twice as much.
+      const double t = dist[i] / (kTukey * std::max(sigma, scale));
+      w_in.push_back(!weighted ? 1.0
+                     : t < 1.0              ? (1.0 - t * t) * (1.0 - t * t)
+                                            : kMinWeight);
       ua = std::min(ua, u_est[i]);
       ub = std::max(ub, u_est[i]);
     }
@@ -212,18 +244,21 @@ EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points,
         }
       }
     }
+    double wsum_in = 0.0;
+    for (double w : w_in) wsum_in += w;
     const double density = static_cast<double>(u_in.size()) / (ub - ua);
     const double lo =
         config.smoothing >= 0.0 ? std::max(config.smoothing, 1e-12) : lambda_for(floor_h, density);
     const double hi = std::max(lo, lambda_for(config.max_bandwidth, density));
     // Reinsch (1967): the smoothest curve whose residual sum is the one the
-    // noise alone would give, N sigma^2 (foot-point residuals are normal
-    // distances, so sigma is the scatter across the edge).
+    // noise alone would give, N sigma^2, here weighted: sum w_i r_i^2 =
+    // sigma^2 sum w_i (foot-point residuals are normal distances, so sigma
+    // is the scatter across the edge).
     // Rounds above the floor only order and gate: one solve at the floor.
     const bool at_floor = floor_h <= config.min_bandwidth;
     const double target = config.smoothing >= 0.0 || !at_floor
                               ? -1.0
-                              : static_cast<double>(u_in.size()) * sigma * sigma;
+                              : wsum_in * sigma * sigma;
     detail::SplineSolve next =
         detail::fit_smoothing_spline(u_in, p_in, w_in, ua, ub, config.knot_spacing, lo, hi, target,
                                      use_base ? base : detail::BaseArc{});

@@ -16,8 +16,8 @@ namespace edgetrack::perception {
 // centres 2-4 m apart and wall/hedge points a few cm apart, σ 1-6 cm.
 struct EdgeFitConfig {
   // m, expected scatter of edge points about Γ (normal to it). Sets the
-  // stiffness by Reinsch's rule: the residual sum of squares of the fit is
-  // N * noise_sigma^2. Too small: the curve follows the noise (wiggly heading
+  // stiffness by Reinsch's rule: the (Tukey-weighted) residual sum of squares
+  // of the fit is N * noise_sigma^2. Too small: the curve follows the noise (wiggly heading
   // and curvature); too large: arcs and corners are flattened (y and c bias).
   double noise_sigma = 0.03;
   // Spline penalty lambda (m^5: the weight of the integral of |r'''|^2 du
@@ -53,6 +53,13 @@ struct EdgeFitConfig {
   // Lower: fewer outliers kept, but true points at sharp corners may go too.
   double outlier_k = 4.0;
   double outlier_min = 0.3;  // m
+  // Tukey-biweight weights for the points inside the gate (and a weighted
+  // Reinsch target), from 10 inliers on (the robust scale of fewer is too
+  // rough). A few weeds among the trunks then cannot make the curve
+  // flexible enough to reach them; but at a wall's 90-degree corner the true
+  // points the C2 curve cannot follow lose their pull too (the corner is cut
+  // by up to 1.0 m instead of 0.5 m). On for rows, off in the indoor profile.
+  bool robust_weights = true;
   int min_points = 4;        // fewer finite, connected inliers: valid = false
 };
 
