@@ -20,8 +20,9 @@
 #  - selection.chain_direction_from_previous false and filter.length 0:
 #    corners and side switches change the perceived structure for real;
 #    with either row setting the course stopped at an obstacle (19.9 m);
-#  - fit.robust_weights false: at a wall's 90-degree corner Tukey weights
-#    drop the corner's own points and the curve cuts it by 1 m, not 0.6.
+#  - fit.robust_fit false: at a wall's 90-degree corner Tukey weights
+#    drop the corner's own points and the curve cuts it by 1 m, not 0.6
+#    (false is the edge fit up to session 7).
 # Every key not written here takes its default (config/perception.yaml).
 cluster:
   post_min_support: 8    # raw points that keep a cluster of < min_points columns (posts, legs)
@@ -37,4 +38,4 @@ selection:
 filter:
   length: 0.0            # no state filter
 fit:
-  robust_weights: false  # corner points keep their pull
+  robust_fit: false      # corner points keep their pull

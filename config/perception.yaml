@@ -86,7 +86,7 @@ fit:
   extrapolate: 3.0       # m past the first/last point
   outlier_k: 4.0
   outlier_min: 0.12      # m
-  robust_weights: true   # Tukey weights inside the gate: weeds cannot buy the curve flexibility (walls with corners: false)
+  robust_fit: true       # initial fits down to 2 m, Tukey weights inside the gate: weeds cannot buy the curve flexibility (walls with corners: false)
   min_points: 3
 validity:
   min_points: 3

@@ -225,13 +225,11 @@ TEST(EdgeFit, RejectsFarRowPoints) {
 // σ 1 cm every 5 cm. The C2 spline cannot turn 90 degrees on the spot: it
 // rounds the corner over about min_bandwidth and rings for a few metres
 // (known weakness, docs/edge_fit.md). Asserted: the faces 5.5 m or more from
-// the corner are accurate, the curve stays within 0.65 m of the wall
-// everywhere, and turns by the full 90 degrees. It cuts the vertex by 0.62 m
-// (under 0.6 m before session 8's initial fits ended at 2 m, not 8 m: their
-// normal-distance residuals weigh the corner's nodes less). With
-// robust_weights (the row default) the corner's points, which the C2 curve
+// the corner are accurate, the curve stays within 0.6 m of the wall
+// everywhere (it cuts the vertex by ~0.5 m), and turns by the full 90 degrees.
+// With robust_fit (the row default) the corner's points, which the C2 curve
 // cannot reach, lose their pull and the cut grows to ~1 m: walls with
-// corners want them off.
+// corners want it off (the indoor profile).
 TEST(EdgeFit, DenseWallWithCorner) {
   const ed::Path2 truth = ed::Path2::from_segments(
       {0, 0, 0}, {{12.0, 0, 0}, {0.8, M_PI / 1.6, M_PI / 1.6}, {12.0, 0, 0}});
@@ -243,10 +241,10 @@ TEST(EdgeFit, DenseWallWithCorner) {
   }
   std::shuffle(pts.begin(), pts.end(), rng);
   ep::EdgeFitConfig config = config_for(0.01);
-  config.robust_weights = false;
+  config.robust_fit = false;
   const auto fit = ep::fit_edge_curve(pts, {1.0, 0.0}, config);
   ASSERT_TRUE(fit.valid) << fit.reason;
-  config.robust_weights = true;
+  config.robust_fit = true;
   const auto weighted = ep::fit_edge_curve(pts, {1.0, 0.0}, config);
   ASSERT_TRUE(weighted.valid) << weighted.reason;
   double cut = 0.0, weighted_cut = 0.0;
@@ -263,7 +261,7 @@ TEST(EdgeFit, DenseWallWithCorner) {
   }
   for (double s = 0.0; s <= truth.length(); s += 0.1) {
     const Eigen::Vector2d q = truth.point(s);
-    EXPECT_LT(std::abs(fit.curve.project({q.x(), q.y(), 0.0}).state.y), 0.65) << "s " << s;
+    EXPECT_LT(std::abs(fit.curve.project({q.x(), q.y(), 0.0}).state.y), 0.6) << "s " << s;
   }
   EXPECT_NEAR(fit.curve.heading(fit.curve.length()) - fit.curve.heading(0.0), M_PI / 2, 2.0 * kDeg);
 }
@@ -476,13 +474,13 @@ TEST(EdgeFit, WeedsBesideTheRobotDoNotBuyTheCurveFlexibility) {
       const double h = truth.heading(s);
       row.points.push_back(truth.point(s) + 0.10 * Eigen::Vector2d(std::sin(h), -std::cos(h)));
     }
-    for (bool weights : {false, true}) {
+    for (bool robust_fit : {false, true}) {
       ep::EdgeFitConfig c = config_for(0.03);
       c.outlier_min = 0.12;
-      c.robust_weights = weights;
+      c.robust_fit = robust_fit;
       const auto fit = ep::fit_edge_curve(row.points, travel_of(truth, 15.0), c);
       ASSERT_TRUE(fit.valid) << fit.reason;
-      (weights ? robust : unit).add(errors_at(truth, fit.curve, 15.0));
+      (robust_fit ? robust : unit).add(errors_at(truth, fit.curve, 15.0));
     }
   }
   EXPECT_LE(robust.y(), 0.02);
@@ -492,21 +490,23 @@ TEST(EdgeFit, WeedsBesideTheRobotDoNotBuyTheCurveFlexibility) {
 // The ten edge points of scurve-2d scan 291 in the robot's frame (cm
 // rounded): seven trunks of an S-curve bending 20 degrees each way over 20 m,
 // and three weeds 0.1-0.45 m off the row within 1.7 m of the robot. The true
-// row passes 1.463 m to the robot's left. A stiff (8 m) initial curve missed
-// the S-curve's far trunks by 0.3 m; the robust scale took that for noise,
-// the gate opened to 1.6 m and the final curve bent 17 cm towards the weeds.
-// The initial fits now end at 2 m.
+// row passes 1.463 m to the robot's left. Without robust_fit the stiff (8 m)
+// initial curve missed the S-curve's far trunks by 0.3 m; the robust scale
+// took that for noise, the gate opened to 1.6 m and the final curve bent
+// 17 cm towards the weeds. With it the initial fits end at 2 m.
 TEST(EdgeFit, WeedsOnAnSCurveDoNotBendTheCurveAtTheRobot) {
   const std::vector<Eigen::Vector2d> pts{{-7.59, 3.28}, {-5.31, 2.40}, {-2.72, 1.76}, {-1.66, 1.30},
                                          {-0.29, 1.58}, {0.81, 1.02},  {2.14, 1.49},  {4.68, 1.84},
                                          {9.34, 2.72},  {12.12, 3.03}};
-  for (bool weights : {false, true}) {
+  double error[2] = {0.0, 0.0};
+  for (bool robust : {false, true}) {
     ep::EdgeFitConfig c = config_for(0.03);
     c.outlier_min = 0.12;
-    c.robust_weights = weights;
+    c.robust_fit = robust;
     const auto fit = ep::fit_edge_curve(pts, {1.0, 0.0}, c);
     ASSERT_TRUE(fit.valid) << fit.reason;
-    EXPECT_NEAR(std::abs(fit.curve.project({0.0, 0.0, 0.0}).state.y), 1.463, 0.04)
-        << "robust_weights " << weights;
+    error[robust] = std::abs(fit.curve.project({0.0, 0.0, 0.0}).state.y) - 1.463;
   }
+  EXPECT_LT(std::abs(error[1]), 0.02);
+  EXPECT_GT(std::abs(error[0]), 0.1);
 }

@@ -83,9 +83,9 @@ TEST(TrackerConfig, IndoorProfileKeepsPostsAndDropsTheRowOnlyGates) {
   EXPECT_DOUBLE_EQ(c.filter.length, p.filter.length);
   EXPECT_DOUBLE_EQ(c.filter.length, 0.0);
   EXPECT_GT(d.filter.length, 0.0);
-  EXPECT_EQ(c.fit.robust_weights, p.fit.robust_weights);
-  EXPECT_FALSE(c.fit.robust_weights);
-  EXPECT_TRUE(d.fit.robust_weights);
+  EXPECT_EQ(c.fit.robust_fit, p.fit.robust_fit);
+  EXPECT_FALSE(c.fit.robust_fit);
+  EXPECT_TRUE(d.fit.robust_fit);
   EXPECT_EQ(c.model.split_max_segments, d.model.split_max_segments);
   EXPECT_DOUBLE_EQ(c.selection.turn_connect, d.selection.turn_connect);
   EXPECT_DOUBLE_EQ(c.cluster.tolerance, d.cluster.tolerance);

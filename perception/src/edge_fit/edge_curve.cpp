@@ -45,7 +45,10 @@ void check(const EdgeFitConfig& c) {
 // against a curve that cannot follow it; 2 m last, so an S-curve's far ends
 // (0.3 m off a quadratic over 20 m of row) do not inflate the robust scale
 // and hide the outliers near the robot.
+// Without robust_fit: four passes at 8 m with residuals at the nodes' own
+// chord-length parameters (the method up to session 7, kept for walls).
 constexpr double kInitialBandwidths[] = {8.0, 4.0, 2.0, 2.0};
+constexpr double kStiffBandwidths[] = {8.0, 8.0, 8.0, 8.0};
 // Tukey biweight constant (95 % efficiency under Gaussian noise).
 constexpr double kTukey = 4.685;
 // Fewest inliers for Tukey weights: the MAD of fewer residuals is too rough a
@@ -100,8 +103,8 @@ EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points,
   auto lambda_for = [](double h, double density) { return density * std::pow(h, 6.0); };
 
   // 2. Initial curve through the path nodes (weighted by their point count),
-  //    graduated from stiff (h = 8 m) to 2 m, and robust: Tukey-biweight
-  //    IRLS (Beaton & Tukey 1974). The MST path may detour through a few
+  //    graduated from stiff (h = 8 m) to 2 m (robust_fit; else 8 m
+  //    throughout), and robust: Tukey-biweight IRLS (Beaton & Tukey 1974). The MST path may detour through a few
   //    far-row points when their spacing is like the row's; a stiff robust
   //    fit does not follow them.
   const double path_len = ord.node_u.back();
@@ -112,7 +115,7 @@ EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points,
   const double node_density = wsum / path_len;
   std::vector<double> node_w = ord.node_w;
   detail::SplineSolve fit;
-  for (const double h : kInitialBandwidths) {
+  for (const double h : config.robust_fit ? kInitialBandwidths : kStiffBandwidths) {
     fit = detail::fit_smoothing_spline(ord.node_u, ord.nodes, node_w, 0.0, path_len,
                                        config.knot_spacing, lambda_for(h, node_density), 0.0, -1.0);
     if (fit.spline.empty()) return invalid("degenerate: initial spline is singular");
@@ -121,7 +124,8 @@ EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points,
     // shifted along the edge, and that shift is not a misfit.
     std::vector<double> res(ord.nodes.size());
     for (std::size_t k = 0; k < ord.nodes.size(); ++k) {
-      const double u = fit.spline.foot(ord.nodes[k], ord.node_u[k]);
+      const double u =
+          config.robust_fit ? fit.spline.foot(ord.nodes[k], ord.node_u[k]) : ord.node_u[k];
       Eigen::Vector2d r, d1;
       fit.spline.eval(u, &r, &d1);
       const double over = u - std::clamp(u, fit.spline.u0(), fit.spline.u1());
@@ -144,7 +148,7 @@ EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points,
   std::vector<double> dist(pts.size());
   std::vector<char> inlier(pts.size(), 0), prev_inlier;
   double ua = 0.0, ub = 0.0;
-  double floor_h = std::max(config.min_bandwidth, 0.5 * kInitialBandwidths[3]);
+  double floor_h = std::max(config.min_bandwidth, config.robust_fit ? 1.0 : 2.0);
   bool fitted_at_floor = false;
   for (int round = 0; round < kMaxRounds; ++round) {
     std::vector<double> dists;
@@ -174,7 +178,7 @@ EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points,
       inlier[i] = dist[i] <= gate;
     }
     const bool weighted =
-        config.robust_weights &&
+        config.robust_fit &&
         std::count(inlier.begin(), inlier.end(), 1) >= kMinWeightedPoints;
     // Converged: the current fit was made at the floor from exactly these
     // inliers (and dist holds their residuals to it).

@@ -53,13 +53,17 @@ struct EdgeFitConfig {
   // Lower: fewer outliers kept, but true points at sharp corners may go too.
   double outlier_k = 4.0;
   double outlier_min = 0.3;  // m
-  // Tukey-biweight weights for the points inside the gate (and a weighted
-  // Reinsch target), from 10 inliers on (the robust scale of fewer is too
-  // rough). A few weeds among the trunks then cannot make the curve
-  // flexible enough to reach them; but at a wall's 90-degree corner the true
-  // points the C2 curve cannot follow lose their pull too (the corner is cut
-  // by up to 1.0 m instead of 0.5 m). On for rows, off in the indoor profile.
-  bool robust_weights = true;
+  // The robust fit for rows (docs/edge_fit.md): the initial robust fits
+  // graduated from 8 m to 2 m (a stiff curve's misfit of an S-curve's far
+  // trunks no longer passes for noise and opens the gate to weeds near the
+  // robot), and Tukey-biweight weights for the points inside the gate with a
+  // weighted Reinsch target, from 10 inliers on (the robust scale of fewer is
+  // too rough): a few weeds among the trunks cannot make the curve flexible
+  // enough to reach them. At a wall's 90-degree corner the true points the C2
+  // curve cannot follow lose their pull too (the corner is cut by 1 m instead
+  // of 0.6 m). false: the method up to session 7 (stiff initial fits, unit
+  // weights). On for rows, off in the indoor profile.
+  bool robust_fit = true;
   int min_points = 4;        // fewer finite, connected inliers: valid = false
 };
 

@@ -197,8 +197,9 @@ struct TrackerConfig {
 // chains step along the robot's heading and the state is not filtered: with
 // either row setting the course stopped at an obstacle (19.9 m of 25.3),
 // corners and side switches change the perceived structure legitimately.
-// The edge fit's Tukey weights are off: at a 90-degree corner they drop the
-// corner's own points (the cut grows from 0.6 to 1 m, test DenseWallWithCorner).
+// The edge fit's robust_fit is off: at a 90-degree corner its Tukey weights
+// drop the corner's own points (the cut grows from 0.6 to 1 m, test
+// DenseWallWithCorner).
 inline TrackerConfig indoor_profile(TrackerConfig base = {}) {
   base.map.ray_angle = 0.0;  // a ray to every hit: with one per direction cell the legs were lost
   base.cluster.post_min_support = 8;
@@ -208,7 +209,7 @@ inline TrackerConfig indoor_profile(TrackerConfig base = {}) {
   base.selection.chain_bend_from_mean = false;
   base.selection.chain_direction_from_previous = false;
   base.filter.length = 0.0;
-  base.fit.robust_weights = false;  // a wall's corner points keep their pull
+  base.fit.robust_fit = false;  // a wall's corner points keep their pull
   return base;
 }
 
