@@ -21,7 +21,7 @@
 #    corners and side switches change the perceived structure for real;
 #    with either row setting the course stopped at an obstacle (19.9 m);
 #  - fit.robust_fit false: at a wall's 90-degree corner Tukey weights
-#    drop the corner's own points and the curve cuts it by 1 m, not 0.6
+#    drop the corner's own points and the curve cuts it by 1.25 m, not 0.48
 #    (false is the edge fit up to session 7).
 # Every key not written here takes its default (config/perception.yaml).
 cluster:

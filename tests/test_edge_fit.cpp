@@ -228,7 +228,7 @@ TEST(EdgeFit, RejectsFarRowPoints) {
 // the corner are accurate, the curve stays within 0.6 m of the wall
 // everywhere (it cuts the vertex by ~0.5 m), and turns by the full 90 degrees.
 // With robust_fit (the row default) the corner's points, which the C2 curve
-// cannot reach, lose their pull and the cut grows to ~1 m: walls with
+// cannot reach, lose their pull and the cut grows to 1.25 m: walls with
 // corners want it off (the indoor profile).
 TEST(EdgeFit, DenseWallWithCorner) {
   const ed::Path2 truth = ed::Path2::from_segments(

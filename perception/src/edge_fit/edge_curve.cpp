@@ -193,7 +193,7 @@ EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points,
       // as a third of a point, so it cannot buy the curve the flexibility to
       // reach it (with unit weights, 3 weeds among 10 trunks did).
       // Off for walls with corners: there the true points the C2 curve cannot
-      // reach lose their pull, and the corner is cut by twice as much.
+      // reach lose their pull, and the corner is cut by more than twice as much.
       const double t = dist[i] / (kTukey * std::max(sigma, scale));
       w_in.push_back(!weighted ? 1.0
                      : t < 1.0              ? (1.0 - t * t) * (1.0 - t * t)

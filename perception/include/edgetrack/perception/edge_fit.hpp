@@ -60,8 +60,8 @@ struct EdgeFitConfig {
   // weighted Reinsch target, from 10 inliers on (the robust scale of fewer is
   // too rough): a few weeds among the trunks cannot make the curve flexible
   // enough to reach them. At a wall's 90-degree corner the true points the C2
-  // curve cannot follow lose their pull too (the corner is cut by 1 m instead
-  // of 0.6 m). false: the method up to session 7 (stiff initial fits, unit
+  // curve cannot follow lose their pull too (the corner is cut by 1.25 m
+  // instead of 0.48 m). false: the method up to session 7 (stiff initial fits, unit
   // weights). On for rows, off in the indoor profile.
   bool robust_fit = true;
   int min_points = 4;        // fewer finite, connected inliers: valid = false

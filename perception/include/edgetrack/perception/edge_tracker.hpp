@@ -198,7 +198,7 @@ struct TrackerConfig {
 // either row setting the course stopped at an obstacle (19.9 m of 25.3),
 // corners and side switches change the perceived structure legitimately.
 // The edge fit's robust_fit is off: at a 90-degree corner its Tukey weights
-// drop the corner's own points (the cut grows from 0.6 to 1 m, test
+// drop the corner's own points (the cut grows from 0.48 to 1.25 m, test
 // DenseWallWithCorner).
 inline TrackerConfig indoor_profile(TrackerConfig base = {}) {
   base.map.ray_angle = 0.0;  // a ray to every hit: with one per direction cell the legs were lost
