@@ -250,10 +250,11 @@ TEST(EdgeFit, DenseWallWithCorner) {
   double cut = 0.0, weighted_cut = 0.0;
   for (double s = 0.0; s <= truth.length(); s += 0.1) {
     const Eigen::Vector2d q = truth.point(s);
-    cut = std::max(cut, std::abs(fit.curve.project({q.x(), q.y(), 0.0}).state.y));
-    weighted_cut = std::max(weighted_cut, std::abs(weighted.curve.project({q.x(), q.y(), 0.0}).state.y));
+    const ed::Pose2 on_wall{q.x(), q.y(), 0.0};
+    cut = std::max(cut, std::abs(fit.curve.project(on_wall).state.y));
+    weighted_cut = std::max(weighted_cut, std::abs(weighted.curve.project(on_wall).state.y));
   }
-  EXPECT_GT(weighted_cut, 1.3 * cut) << "Tukey weights drop the corner's own points";
+  EXPECT_GT(weighted_cut, 1.3 * cut) << "robust_fit drops the corner's own points";
   for (double s : {2.0, 6.5, 19.0, 22.0}) {
     const Errors e = errors_at(truth, fit.curve, s);
     EXPECT_LT(std::abs(e.y), 0.02) << "s " << s;

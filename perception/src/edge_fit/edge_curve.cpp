@@ -59,12 +59,25 @@ constexpr std::ptrdiff_t kMinWeightedPoints = 10;
 // Weight of a point inside the outlier gate but beyond the Tukey constant
 // (only when outlier_min exceeds it): kept in the system, barely.
 constexpr double kMinWeight = 1e-6;
-// Measure-gate-refit rounds at most; 3 when the inliers settle at once.
+// Measure-gate-refit rounds at most; 2 when the inliers settle at once (3
+// without robust_fit, whose rounds start above the floor).
 constexpr int kMaxRounds = 6;
 // m; a point may precede its predecessor on the reference arc by this much
 // (noise) before the arc is judged unable to parametrise the edge.
 constexpr double kOrderTolerance = 0.5;
 constexpr double kBaseFit = 3.0;
+
+// Tukey's biweight of a residual t in units of the constant: 0 beyond 1.
+double tukey(double t) { return t < 1.0 ? (1.0 - t * t) * (1.0 - t * t) : 0.0; }
+
+// Distance of q to the curve point at u; beyond an end, to the end tangent
+// (where a foot outside the domain lies).
+double distance_at(const detail::CubicSpline2& spline, const Eigen::Vector2d& q, double u) {
+  Eigen::Vector2d r, d1;
+  spline.eval(u, &r, &d1);
+  const double over = u - std::clamp(u, spline.u0(), spline.u1());
+  return (q - (r + over * d1)).norm();
+}
 
 double median(std::vector<double> v) {
   const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
@@ -104,9 +117,9 @@ EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points,
 
   // 2. Initial curve through the path nodes (weighted by their point count),
   //    graduated from stiff (h = 8 m) to 2 m (robust_fit; else 8 m
-  //    throughout), and robust: Tukey-biweight IRLS (Beaton & Tukey 1974). The MST path may detour through a few
-  //    far-row points when their spacing is like the row's; a stiff robust
-  //    fit does not follow them.
+  //    throughout), and robust: Tukey-biweight IRLS (Beaton & Tukey 1974).
+  //    The MST path may detour through a few far-row points when their
+  //    spacing is like the row's; a stiff robust fit does not follow them.
   const double path_len = ord.node_u.back();
   if (!(path_len > 2.0 * config.knot_spacing))
     return invalid("degenerate: points span less than two knots");
@@ -126,29 +139,31 @@ EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points,
     for (std::size_t k = 0; k < ord.nodes.size(); ++k) {
       const double u =
           config.robust_fit ? fit.spline.foot(ord.nodes[k], ord.node_u[k]) : ord.node_u[k];
-      Eigen::Vector2d r, d1;
-      fit.spline.eval(u, &r, &d1);
-      const double over = u - std::clamp(u, fit.spline.u0(), fit.spline.u1());
-      res[k] = (ord.nodes[k] - (r + over * d1)).norm();
+      res[k] = distance_at(fit.spline, ord.nodes[k], u);
     }
     const double c = kTukey * std::max(sigma, 1.4826 * median(res));
     for (std::size_t k = 0; k < ord.nodes.size(); ++k) {
-      const double t = res[k] / c;
+      const double t = res[k] / c;  // written out: robust_fit false stays bit-identical
       node_w[k] = t < 1.0 ? ord.node_w[k] * (1.0 - t * t) * (1.0 - t * t) : 0.0;
     }
   }
 
   // 3. Robust refit of all points: foot parameters, outlier gate, Tukey
-  //    weights, Reinsch stiffness above a floor that halves each round from
-  //    1 m down to min_bandwidth (graduated: outliers are judged against a
-  //    stiffer curve first, corners regain their points once it may bend).
+  //    weights, Reinsch stiffness above a floor that halves each round down
+  //    to min_bandwidth (graduated: outliers are judged against a stiffer
+  //    curve first, corners regain their points once it may bend).
   std::vector<double> u_est = ord.point_u;
   std::vector<double> u_in, w_in;
   std::vector<Eigen::Vector2d> p_in;
   std::vector<double> dist(pts.size());
   std::vector<char> inlier(pts.size(), 0), prev_inlier;
   double ua = 0.0, ub = 0.0;
-  double floor_h = std::max(config.min_bandwidth, config.robust_fit ? 1.0 : 2.0);
+  // The rounds' floor starts at half the last initial pass with robust_fit
+  // (the graduation from stiff was step 2's: with the default min_bandwidth
+  // the rounds fit at the floor at once), at a quarter of it without.
+  double floor_h = std::max(config.min_bandwidth, config.robust_fit
+                                                      ? 0.5 * kInitialBandwidths[3]
+                                                      : 0.25 * kStiffBandwidths[3]);
   bool fitted_at_floor = false;
   for (int round = 0; round < kMaxRounds; ++round) {
     std::vector<double> dists;
@@ -158,11 +173,7 @@ EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points,
         continue;
       }
       u_est[i] = fit.spline.foot(pts[i], u_est[i]);
-      Eigen::Vector2d r, d1;
-      fit.spline.eval(u_est[i], &r, &d1);
-      // Beyond an end the foot lies on the end tangent.
-      const double over = u_est[i] - std::clamp(u_est[i], fit.spline.u0(), fit.spline.u1());
-      dist[i] = (pts[i] - (r + over * d1)).norm();
+      dist[i] = distance_at(fit.spline, pts[i], u_est[i]);
       dists.push_back(dist[i]);
     }
     // Robust scale of the residuals: 1.4826 * median |r| (MAD about 0).
@@ -191,13 +202,11 @@ EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points,
       // Tukey weights within the gate: a weed 3 sigma off the curve pulls a
       // third as hard as a trunk on it, and Reinsch's target below counts it
       // as a third of a point, so it cannot buy the curve the flexibility to
-      // reach it (with unit weights, 3 weeds among 10 trunks did).
-      // Off for walls with corners: there the true points the C2 curve cannot
-      // reach lose their pull, and the corner is cut by more than twice as much.
+      // reach it. Off for walls with corners: there the true points the C2
+      // curve cannot reach lose their pull, and the corner is cut by more
+      // than twice as much.
       const double t = dist[i] / (kTukey * std::max(sigma, scale));
-      w_in.push_back(!weighted ? 1.0
-                     : t < 1.0              ? (1.0 - t * t) * (1.0 - t * t)
-                                            : kMinWeight);
+      w_in.push_back(!weighted ? 1.0 : t < 1.0 ? tukey(t) : kMinWeight);
       ua = std::min(ua, u_est[i]);
       ub = std::max(ub, u_est[i]);
     }

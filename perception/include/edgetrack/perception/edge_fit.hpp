@@ -16,8 +16,8 @@ namespace edgetrack::perception {
 // centres 2-4 m apart and wall/hedge points a few cm apart, σ 1-6 cm.
 struct EdgeFitConfig {
   // m, expected scatter of edge points about Γ (normal to it). Sets the
-  // stiffness by Reinsch's rule: the (Tukey-weighted) residual sum of squares
-  // of the fit is N * noise_sigma^2. Too small: the curve follows the noise (wiggly heading
+  // stiffness by Reinsch's rule: the residual sum of squares of the fit is
+  // N * noise_sigma^2 (with robust_fit, Tukey-weighted: noise_sigma^2 * sum w). Too small: the curve follows the noise (wiggly heading
   // and curvature); too large: arcs and corners are flattened (y and c bias).
   double noise_sigma = 0.03;
   // Spline penalty lambda (m^5: the weight of the integral of |r'''|^2 du
