@@ -1,7 +1,7 @@
 // fit_edge_curve: order -> robust penalised spline -> arc-length samples.
 #include <algorithm>
-#include <cstddef>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <stdexcept>
 #include <string>

@@ -17,8 +17,9 @@ namespace edgetrack::perception {
 struct EdgeFitConfig {
   // m, expected scatter of edge points about Γ (normal to it). Sets the
   // stiffness by Reinsch's rule: the residual sum of squares of the fit is
-  // N * noise_sigma^2 (with robust_fit, Tukey-weighted: noise_sigma^2 * sum w). Too small: the curve follows the noise (wiggly heading
-  // and curvature); too large: arcs and corners are flattened (y and c bias).
+  // N * noise_sigma^2 (with robust_fit, Tukey-weighted: noise_sigma^2 * sum
+  // w). Too small: the curve follows the noise (wiggly heading and
+  // curvature); too large: arcs and corners are flattened (y and c bias).
   double noise_sigma = 0.03;
   // Spline penalty lambda (m^5: the weight of the integral of |r'''|^2 du
   // against the sum of squared residuals); < 0: chosen by the rule above
@@ -61,8 +62,8 @@ struct EdgeFitConfig {
   // too rough): a few weeds among the trunks cannot make the curve flexible
   // enough to reach them. At a wall's 90-degree corner the true points the C2
   // curve cannot follow lose their pull too (the corner is cut by 1.25 m
-  // instead of 0.48 m). false: the method up to session 7 (stiff initial fits, unit
-  // weights). On for rows, off in the indoor profile.
+  // instead of 0.48 m). false: the method up to session 7 (stiff initial
+  // fits, unit weights). On for rows, off in the indoor profile.
   bool robust_fit = true;
   int min_points = 4;        // fewer finite, connected inliers: valid = false
 };
