@@ -89,6 +89,15 @@ ep::EdgeFitConfig config_for(double sigma) {
   return c;
 }
 
+// The fit section of config/perception.yaml (σ 3 cm, gate from 12 cm), with
+// or without the robust fit.
+ep::EdgeFitConfig row_fit(bool robust_fit) {
+  ep::EdgeFitConfig c = config_for(0.03);
+  c.outlier_min = 0.12;
+  c.robust_fit = robust_fit;
+  return c;
+}
+
 }  // namespace
 
 // Straight row, σ 2 cm, trunks 2-4 m apart over 40 m; robot 10 m past the
@@ -476,10 +485,7 @@ TEST(EdgeFit, WeedsBesideTheRobotDoNotBuyTheCurveFlexibility) {
       row.points.push_back(truth.point(s) + 0.10 * Eigen::Vector2d(std::sin(h), -std::cos(h)));
     }
     for (bool robust_fit : {false, true}) {
-      ep::EdgeFitConfig c = config_for(0.03);
-      c.outlier_min = 0.12;
-      c.robust_fit = robust_fit;
-      const auto fit = ep::fit_edge_curve(row.points, travel_of(truth, 15.0), c);
+      const auto fit = ep::fit_edge_curve(row.points, travel_of(truth, 15.0), row_fit(robust_fit));
       ASSERT_TRUE(fit.valid) << fit.reason;
       (robust_fit ? robust : unit).add(errors_at(truth, fit.curve, 15.0));
     }
@@ -501,10 +507,7 @@ TEST(EdgeFit, WeedsOnAnSCurveDoNotBendTheCurveAtTheRobot) {
                                          {9.34, 2.72},  {12.12, 3.03}};
   double error[2] = {0.0, 0.0};
   for (bool robust : {false, true}) {
-    ep::EdgeFitConfig c = config_for(0.03);
-    c.outlier_min = 0.12;
-    c.robust_fit = robust;
-    const auto fit = ep::fit_edge_curve(pts, {1.0, 0.0}, c);
+    const auto fit = ep::fit_edge_curve(pts, {1.0, 0.0}, row_fit(robust));
     ASSERT_TRUE(fit.valid) << fit.reason;
     error[robust] = std::abs(fit.curve.project({0.0, 0.0, 0.0}).state.y) - 1.463;
   }

@@ -61,7 +61,9 @@ EdgeLine true_line(const control::FrenetState& truth, const data::Pose2& robot) 
 // From the estimate's state, not its curve: the state is filtered
 // (perception::StateFilterConfig) and is what the controller is fed, so
 // coasting on the line continues it without a jump.
-EdgeLine line_of(const perception::EdgeEstimate& e, const data::Pose2& robot) { return true_line(e.state, robot); }
+EdgeLine line_of(const perception::EdgeEstimate& e, const data::Pose2& robot) {
+  return true_line(e.state, robot);
+}
 
 // Occupied map points (odom) in the stop zone: the footprint (from `back`
 // behind the reference point to L1 ahead, ±T), extended by the lookahead

@@ -188,13 +188,14 @@ EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points,
     for (std::size_t i = 0; i < pts.size(); ++i) {
       inlier[i] = dist[i] <= gate;
     }
-    const bool weighted =
-        config.robust_fit &&
-        std::count(inlier.begin(), inlier.end(), 1) >= kMinWeightedPoints;
     // Converged: the current fit was made at the floor from exactly these
     // inliers (and dist holds their residuals to it).
     if (fitted_at_floor && inlier == prev_inlier) break;
     if (round + 1 == kMaxRounds) break;  // out of rounds: keep the last fit and its gate
+    const bool weighted =
+        config.robust_fit &&
+        std::count(inlier.begin(), inlier.end(), 1) >= kMinWeightedPoints;
+    double wsum_in = 0.0;
     for (std::size_t i = 0; i < pts.size(); ++i) {
       if (!inlier[i]) continue;
       u_in.push_back(u_est[i]);
@@ -207,6 +208,7 @@ EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points,
       // than twice as much.
       const double t = dist[i] / (kTukey * std::max(sigma, scale));
       w_in.push_back(!weighted ? 1.0 : t < 1.0 ? tukey(t) : kMinWeight);
+      wsum_in += w_in.back();
       ua = std::min(ua, u_est[i]);
       ub = std::max(ub, u_est[i]);
     }
@@ -257,8 +259,6 @@ EdgeFit fit_edge_curve(const std::vector<Eigen::Vector2d>& points,
         }
       }
     }
-    double wsum_in = 0.0;
-    for (double w : w_in) wsum_in += w;
     const double density = static_cast<double>(u_in.size()) / (ub - ua);
     const double lo =
         config.smoothing >= 0.0 ? std::max(config.smoothing, 1e-12) : lambda_for(floor_h, density);
