@@ -2,6 +2,7 @@
 // values name their field.
 #include <fstream>
 #include <sstream>
+#include <type_traits>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -11,6 +12,17 @@
 
 namespace ea = edgetrack::apps;
 using ::testing::HasSubstr;
+
+// A double as EXPECT_DOUBLE_EQ compares it, anything else exactly; the key
+// names the field in the failure message.
+template <class T>
+void expect_same(const char* key, const T& shipped, const T& defaults) {
+  if constexpr (std::is_floating_point_v<T>) {
+    EXPECT_DOUBLE_EQ(shipped, defaults) << key;
+  } else {
+    EXPECT_EQ(shipped, defaults) << key;
+  }
+}
 
 TEST(TrackerConfig, ShippedFileEqualsTheDefaults) {
   const auto c = ea::load_tracker_config(std::string(EDGETRACK_SOURCE_DIR) + "/config/perception.yaml");
@@ -56,6 +68,62 @@ TEST(TrackerConfig, ShippedFileEqualsTheDefaults) {
   EXPECT_DOUBLE_EQ(c.validity.consensus_max_curvature, d.validity.consensus_max_curvature);
   EXPECT_DOUBLE_EQ(c.validity.consensus_threshold_growth, d.validity.consensus_threshold_growth);
   EXPECT_DOUBLE_EQ(c.validity.consensus_prior_angle, d.validity.consensus_prior_angle);
+  // Every other key the parser reads (apps/common/tracker_config.cpp).
+  expect_same("roi_radius", c.roi_radius, d.roi_radius);
+  expect_same("resolution_3d", c.resolution_3d, d.resolution_3d);
+  expect_same("clear_angle_2d", c.clear_angle_2d, d.clear_angle_2d);
+  expect_same("clear_angle_3d", c.clear_angle_3d, d.clear_angle_3d);
+  expect_same("model_max_points", c.model_max_points, d.model_max_points);
+  expect_same("model_max_points_3d", c.model_max_points_3d, d.model_max_points_3d);
+  expect_same("max_pose_jump", c.max_pose_jump, d.max_pose_jump);
+  expect_same("line_threshold", c.line_threshold, d.line_threshold);
+  expect_same("map.max_range", c.map.max_range, d.map.max_range);
+  expect_same("map.forget_every", c.map.forget_every, d.map.forget_every);
+  expect_same("map.ray_cast", c.map.ray_cast, d.map.ray_cast);
+  expect_same("map.prob_hit", c.map.prob_hit, d.map.prob_hit);
+  expect_same("map.prob_miss", c.map.prob_miss, d.map.prob_miss);
+  expect_same("map.occupancy_threshold", c.map.occupancy_threshold, d.map.occupancy_threshold);
+  expect_same("map.ray_angle", c.map.ray_angle, d.map.ray_angle);
+  expect_same("ground.distance", c.ground.distance, d.ground.distance);
+  expect_same("ground.iterations", c.ground.iterations, d.ground.iterations);
+  expect_same("ground.max_slope_deg", c.ground.max_slope_deg, d.ground.max_slope_deg);
+  expect_same("ground.voxel", c.ground.voxel, d.ground.voxel);
+  expect_same("ground.max_points", c.ground.max_points, d.ground.max_points);
+  expect_same("ground.band_min", c.ground.band_min, d.ground.band_min);
+  expect_same("cluster.cell", c.cluster.cell, d.cluster.cell);
+  expect_same("cluster.kd_tree", c.cluster.kd_tree, d.cluster.kd_tree);
+  expect_same("cluster.min_points", c.cluster.min_points, d.cluster.min_points);
+  expect_same("cluster.max_points", c.cluster.max_points, d.cluster.max_points);
+  expect_same("model.trunk_max_extent", c.model.trunk_max_extent, d.model.trunk_max_extent);
+  expect_same("model.segment_max_thickness_ratio", c.model.segment_max_thickness_ratio, d.model.segment_max_thickness_ratio);
+  expect_same("model.radius_min", c.model.radius_min, d.model.radius_min);
+  expect_same("model.radius_max", c.model.radius_max, d.model.radius_max);
+  expect_same("model.circle_threshold", c.model.circle_threshold, d.model.circle_threshold);
+  expect_same("model.line_threshold", c.model.line_threshold, d.model.line_threshold);
+  expect_same("model.segment_sample", c.model.segment_sample, d.model.segment_sample);
+  expect_same("selection.seed_length", c.selection.seed_length, d.selection.seed_length);
+  expect_same("selection.merge_distance", c.selection.merge_distance, d.selection.merge_distance);
+  expect_same("selection.segment_max_angle", c.selection.segment_max_angle, d.selection.segment_max_angle);
+  expect_same("selection.chain_step", c.selection.chain_step, d.selection.chain_step);
+  expect_same("selection.chain_tolerance", c.selection.chain_tolerance, d.selection.chain_tolerance);
+  expect_same("selection.lateral_margin", c.selection.lateral_margin, d.selection.lateral_margin);
+  expect_same("selection.ahead", c.selection.ahead, d.selection.ahead);
+  expect_same("selection.gate", c.selection.gate, d.selection.gate);
+  expect_same("selection.gate_growth", c.selection.gate_growth, d.selection.gate_growth);
+  expect_same("selection.row_gap", c.selection.row_gap, d.selection.row_gap);
+  expect_same("fit.min_bandwidth", c.fit.min_bandwidth, d.fit.min_bandwidth);
+  expect_same("fit.max_bandwidth", c.fit.max_bandwidth, d.fit.max_bandwidth);
+  expect_same("fit.outlier_k", c.fit.outlier_k, d.fit.outlier_k);
+  expect_same("fit.robust_fit", c.fit.robust_fit, d.fit.robust_fit);
+  expect_same("fit.smoothing", c.fit.smoothing, d.fit.smoothing);
+  expect_same("fit.knot_spacing", c.fit.knot_spacing, d.fit.knot_spacing);
+  expect_same("fit.sample_step", c.fit.sample_step, d.fit.sample_step);
+  expect_same("fit.max_gap", c.fit.max_gap, d.fit.max_gap);
+  expect_same("fit.extrapolate", c.fit.extrapolate, d.fit.extrapolate);
+  expect_same("validity.outlier_min", c.validity.outlier_min, d.validity.outlier_min);
+  expect_same("validity.min_points", c.validity.min_points, d.validity.min_points);
+  expect_same("validity.back_margin", c.validity.back_margin, d.validity.back_margin);
+  expect_same("validity.max_rms", c.validity.max_rms, d.validity.max_rms);
 }
 
 // The indoor profile is the shipped file with its documented changes.
