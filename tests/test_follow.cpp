@@ -121,6 +121,26 @@ TEST(Follow, ValidEndsWithinAMetreOfTheLastTrunk) {
   EXPECT_LT(last_valid - structure_end, 1.0);
 }
 
+// rows-straight seed 3's route ends 0.6 m past its last trunk, where the
+// true state ends: the estimate goes invalid at that trunk (measured: no
+// valid scan past it, the robot coasts). A dead-end retry from two points
+// after the row was acquired kept it "tracking" a leftover trunk and a weed
+// there to the route's end (docs/perception.md, "Session 9").
+TEST(Follow, ARowsLastTrunkEndsTheEstimate) {
+  FollowConfig c = short_follow("rows-straight", control::RobotKind::SkidSteer, 40.0, 3);
+  const auto log = run_follow(c);
+  const std::vector<double> travel = true_travel(log);
+  double structure_end = -1.0, last_valid = 0.0;
+  for (std::size_t i = 0; i < log.size(); ++i) {
+    if (log[i].truth) structure_end = travel[i];
+    if (log[i].estimate.valid) last_valid = travel[i];
+  }
+  ASSERT_GE(structure_end, 0.0);
+  ASSERT_FALSE(log.back().truth.has_value()) << "the run must pass the row's last trunk";
+  EXPECT_LT(last_valid - structure_end, 0.25);
+  EXPECT_FALSE(log.back().estimate.valid) << log.back().estimate.status;
+}
+
 // rows-arc seed 3 ends in weeds: a missing tree, then the last trunk with
 // weeds 0.3-0.5 m beside the row around it. With the selection of session 5
 // (6 m back, the chain's bend from the end point) a weed's quadratic could
@@ -153,6 +173,24 @@ TEST(Follow, ARobotTurningAtTheRowStartKeepsTheRow) {
   for (const auto& f : log) valid += f.estimate.valid;
   EXPECT_GT(static_cast<double>(valid) / static_cast<double>(log.size()), 0.9);
   EXPECT_GT(true_travel(log).back(), 8.0);  // it drove on along the row
+}
+
+// rows-arc seed 1 at 12 m: the robot stands 1.1 m from a trunk abeam, a weed
+// 0.4 m in front of the row line stands 2.8 m ahead and the next trunk 5.3 m
+// (a gap); the trunks behind are outside the scanner's 270 deg. The chain of
+// the trunk and the weed pointed 0.4 m off the next trunk and stopped at two
+// points: "no structure found" on every scan, the robot never moved and was
+// stopped after 5 s. Before the row is first acquired, the dead-end retry
+// now works from two points (docs/perception.md, "Session 9").
+TEST(Follow, AStandingStartBesideAGapAndAWeedStarts) {
+  FollowConfig c = short_follow("rows-arc", control::RobotKind::FourWheelSteering, 12.0, 1);
+  const auto log = run_follow(c);
+  ASSERT_FALSE(log.empty());
+  expect_finite_commands(log);
+  EXPECT_GT(true_travel(log).back(), 8.0);  // measured: 10.0 m of row, then the row's end
+  std::size_t valid = 0;
+  for (const auto& f : log) valid += f.estimate.valid;
+  EXPECT_GT(static_cast<double>(valid) / static_cast<double>(log.size()), 0.9);  // measured 98 %
 }
 
 TEST(Follow, RejectsAYdWhoseSignDisagreesWithTheWorld) {

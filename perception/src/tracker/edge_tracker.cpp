@@ -210,7 +210,7 @@ EdgeTracker::EdgeTracker(const TrackerConfig& config, const data::Pose3& sensor_
 void EdgeTracker::reset() {
   filtered_.reset();
   map_.clear();
-  has_last_ = tracking_ = has_s_ = false;
+  has_last_ = tracking_ = has_s_ = acquired_ = false;
 }
 
 double EdgeTracker::consensus_curvature_limit() const {
@@ -231,7 +231,8 @@ EdgeFit EdgeTracker::fit(const std::vector<Eigen::Vector2d>& points, const data:
 
 std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureModel>& models,
                                                  const data::Pose2& robot, control::Side side,
-                                                 double y_d) const {
+                                                 double y_d, bool& short_retry) const {
+  short_retry = false;
   const SelectionConfig& c = config_.selection;
   const double sign = side == control::Side::Left ? 1.0 : -1.0;
   // The previous Γ guides only while it was on this side: after a side
@@ -401,8 +402,16 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureMode
     for (;;) {
       const Cand* best = step(forward, 0);
       // A dead end may be a weed beside the row: the row may go on from the
-      // point before it (the consensus below drops the weed).
-      if (!best && !turned && chain.size() >= 3) best = step(forward, 1);
+      // point before it (the consensus below drops the weed). Before the
+      // row has ever been seen, from two points: a robot standing beside a
+      // trunk, with a weed in front of the row and the next trunk beyond a
+      // gap, would otherwise never start. Once acquired, three: past a
+      // row's end two leftovers and a weed would re-acquire a row.
+      const std::size_t retry_from = acquired_ ? 3 : 2;
+      if (!best && !turned && chain.size() >= retry_from) {
+        best = step(forward, 1);
+        if (best && chain.size() == 2) short_retry = true;
+      }
       if (!best) return;
       if (forward) {
         chain.push_back(best);
@@ -622,7 +631,8 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
   out.map_points = std::move(xy);
   out.times.model = ms_since(clock);
 
-  out.edge_points = select(models, robot, in.side, in.y_d);
+  bool short_retry = false;
+  out.edge_points = select(models, robot, in.side, in.y_d, short_retry);
   out.candidates = std::move(candidates);
   out.times.select = ms_since(clock);
   if (static_cast<int>(out.edge_points.size()) < config_.validity.min_points) {
@@ -713,6 +723,9 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
     out.status = note + "structure not reached yet";
   } else {
     out.valid = true;
+    // Until a scan's row holds without the two-point retry (the robot
+    // has driven on and the next trunks are in view), it stays allowed.
+    if (!short_retry) acquired_ = true;
     out.state = proj.state;
     filter(out, f, robot, in.stamp, in.side);
     out.state.s = s_out_;
