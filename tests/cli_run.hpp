@@ -6,6 +6,8 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace edgetrack::test {
@@ -32,6 +34,14 @@ inline std::filesystem::path temp_dir(const std::string& name) {
       std::filesystem::temp_directory_path() / ("edgetrack_test_" + name + "_" + std::to_string(getpid()));
   std::filesystem::remove_all(d);
   return d;
+}
+
+// A whole file as a string (empty when it cannot be read).
+inline std::string slurp(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
 }
 
 }  // namespace edgetrack::test

@@ -24,6 +24,7 @@ namespace {
 
 using edgetrack::test::Result;
 using edgetrack::test::run;
+using edgetrack::test::slurp;
 using edgetrack::test::temp_dir;
 
 using Row = std::map<std::string, std::string>;
@@ -56,12 +57,6 @@ double number(const Row& r, const std::string& key) {
   return std::stod(it->second);
 }
 
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // A recording as another tool might write it: no ground truth, and
 // `odometry: false` with constant poses.

@@ -25,6 +25,7 @@ namespace {
 
 using edgetrack::test::Result;
 using edgetrack::test::run;
+using edgetrack::test::slurp;
 using edgetrack::test::temp_dir;
 
 // Rows of a CSV file as columns by name.
@@ -112,6 +113,24 @@ TEST(Cli, BadConfigurationFailsWithTheFieldName) {
   fs::remove_all(dir);
 }
 
+// Two runs into one directory keep a report each (they overwrote one
+// report.md before); --report DIR keeps the plain names.
+TEST(Cli, Scan2EdgeReportsAreNamedAfterTheirCsv) {
+  const fs::path dir = temp_dir("s2e_reports");
+  const fs::path d = dir / "data";
+  ASSERT_EQ(run("generate --world rows-straight --length 10 --seed 5 --out " + d.string()).code, 0);
+  ASSERT_EQ(run("scan2edge " + d.string() + " --out " + (dir / "a.csv").string()).code, 0);
+  ASSERT_EQ(run("scan2edge " + d.string() + " --method poly2 --out " + (dir / "c.csv").string()).code, 0);
+  EXPECT_THAT(slurp(dir / "a_report.md"), HasSubstr("| edgetrack |"));
+  EXPECT_THAT(slurp(dir / "c_report.md"), HasSubstr("| poly2 |"));
+  EXPECT_FALSE(fs::exists(dir / "report.md"));
+  ASSERT_EQ(run("scan2edge " + d.string() + " --out " + (dir / "e.csv").string() + " --report " +
+                (dir / "rep").string()).code, 0);
+  EXPECT_TRUE(fs::exists(dir / "rep" / "report.md"));
+  EXPECT_TRUE(fs::exists(dir / "rep" / "error_y.png"));
+  fs::remove_all(dir);
+}
+
 TEST(Cli, Scan2EdgeNeverReadsTheGroundTruth) {
   const fs::path dir = temp_dir("s2e");
   const fs::path d = dir / "data";
@@ -119,7 +138,8 @@ TEST(Cli, Scan2EdgeNeverReadsTheGroundTruth) {
   const Result a = run("scan2edge " + d.string() + " --out " + (dir / "a.csv").string());
   ASSERT_EQ(a.code, 0) << a.output;
   EXPECT_THAT(a.output, HasSubstr("y RMS"));  // the report, since ground truth is there
-  EXPECT_TRUE(fs::exists(dir / "report.md"));
+  EXPECT_TRUE(fs::exists(dir / "a_report.md"));  // named after the CSV, next to it
+  EXPECT_TRUE(fs::exists(dir / "a_error_y.png"));
   // The same dataset without any truth file.
   const fs::path bare = dir / "bare";
   fs::create_directories(bare);
