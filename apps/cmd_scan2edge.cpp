@@ -82,8 +82,8 @@ void write_report(const Options& o, const data::Dataset& d, const std::vector<Me
   // into one directory keep a report each.
   const std::string dir = o.report.empty() ? fs::path(o.out).parent_path().string() : o.report;
   if (!dir.empty()) fs::create_directories(dir);
-  const std::string prefix =
-      (dir.empty() ? "" : dir + "/") + (o.report.empty() ? fs::path(o.out).stem().string() + "_" : "");
+  const std::string prefix = (dir.empty() ? "" : dir + "/") +
+                             (o.report.empty() ? fs::path(o.out).stem().string() + "_" : "");
   const auto travel = travel_distance(d);
   std::ofstream md(prefix + "report.md");
   md << "# scan2edge accuracy: " << d.dir << "\n\nScans after the first " << o.skip
@@ -212,9 +212,10 @@ void register_scan2edge(CLI::App& app) {
   cmd->add_option("--method", o->method, "edgetrack | poly2 | line | all (the CSV then holds edgetrack's rows)")
       ->check(CLI::IsMember({"edgetrack", "poly2", "line", "all"}))
       ->capture_default_str();
-  cmd->add_option("--report", o->report,
-                  "Report directory: DIR/report.md, DIR/error_y.png (default: next to the CSV, named after it: "
-                  "FILE_report.md, FILE_error_y.png)");
+  cmd->add_option(
+      "--report", o->report,
+      "Report directory: DIR/report.md, DIR/error_y.png (default: next to the CSV, named after it: "
+      "FILE_report.md, FILE_error_y.png)");
   cmd->add_option("--snapshot-every", o->snapshot_every, "Write a bird's-eye PNG of every K-th scan's estimate");
   cmd->add_option("--snapshot-dir", o->snapshot_dir, "Where the snapshots go (default: next to the CSV)");
   cmd->add_option("--skip", o->skip, "Metres of true travel not scored at the start")->capture_default_str();

@@ -57,7 +57,6 @@ double number(const Row& r, const std::string& key) {
   return std::stod(it->second);
 }
 
-
 // A recording as another tool might write it: no ground truth, and
 // `odometry: false` with constant poses.
 void strip_truth_and_odometry(const fs::path& d) {

@@ -120,14 +120,16 @@ TEST(Cli, Scan2EdgeReportsAreNamedAfterTheirCsv) {
   const fs::path d = dir / "data";
   ASSERT_EQ(run("generate --world rows-straight --length 10 --seed 5 --out " + d.string()).code, 0);
   ASSERT_EQ(run("scan2edge " + d.string() + " --out " + (dir / "a.csv").string()).code, 0);
-  ASSERT_EQ(run("scan2edge " + d.string() + " --method poly2 --out " + (dir / "c.csv").string()).code, 0);
+  const std::string poly2 = " --method poly2 --out " + (dir / "c.csv").string();
+  ASSERT_EQ(run("scan2edge " + d.string() + poly2).code, 0);
   EXPECT_THAT(slurp(dir / "a_report.md"), HasSubstr("| edgetrack |"));
   EXPECT_THAT(slurp(dir / "c_report.md"), HasSubstr("| poly2 |"));
   EXPECT_FALSE(fs::exists(dir / "report.md"));
-  ASSERT_EQ(run("scan2edge " + d.string() + " --out " + (dir / "e.csv").string() + " --report " +
-                (dir / "rep").string()).code, 0);
+  const std::string report = " --report " + (dir / "rep").string();
+  ASSERT_EQ(run("scan2edge " + d.string() + " --out " + (dir / "e.csv").string() + report).code, 0);
   EXPECT_TRUE(fs::exists(dir / "rep" / "report.md"));
   EXPECT_TRUE(fs::exists(dir / "rep" / "error_y.png"));
+  EXPECT_FALSE(fs::exists(dir / "e_report.md"));
   fs::remove_all(dir);
 }
 

@@ -118,6 +118,7 @@ TEST(Follow, ValidEndsWithinAMetreOfTheLastTrunk) {
   }
   ASSERT_GE(structure_end, 0.0);
   ASSERT_FALSE(log.back().truth.has_value()) << "the run must pass the row's last trunk";
+  EXPECT_GT(last_valid, structure_end - 1.0) << "it must have tracked the row up to its end";
   EXPECT_LT(last_valid - structure_end, 1.0);
 }
 
@@ -139,6 +140,7 @@ TEST(Follow, ARowsLastTrunkEndsTheEstimate) {
   }
   ASSERT_GE(structure_end, 0.0);
   ASSERT_FALSE(log.back().truth.has_value()) << "the run must pass the row's last trunk";
+  EXPECT_GT(last_valid, structure_end - 1.0) << "it must have tracked the row up to its end";
   EXPECT_LT(last_valid - structure_end, 0.25);
   EXPECT_FALSE(log.back().estimate.valid) << log.back().estimate.status;
 }
@@ -177,7 +179,7 @@ TEST(Follow, ARobotTurningAtTheRowStartKeepsTheRow) {
   EXPECT_GT(true_travel(log).back(), 8.0);  // it drove on along the row
 }
 
-// rows-arc seed 1 at 12 m: the robot stands 1.1 m from a trunk abeam, a weed
+// rows-arc seed 1, --length 12: the robot stands 1.1 m from a trunk abeam, a weed
 // 0.4 m in front of the row line stands 2.8 m ahead and the next trunk 5.3 m
 // (a gap); the trunks behind are outside the scanner's 270 deg. The chain of
 // the trunk and the weed pointed 0.4 m off the next trunk and stopped at two
@@ -195,7 +197,9 @@ TEST(Follow, AStandingStartBesideAGapAndAWeedStarts) {
   // 77 of 92 in the sanitizer build (whose rounding differs; it goes astray
   // later, near the row's end, 16 cm RMS). The old rule: 0 m driven.
   std::size_t n = 0, valid = 0;
-  for (std::size_t i = 0; i < log.size() && travel[i] <= 3.0; ++i, ++n) valid += log[i].estimate.valid;
+  for (std::size_t i = 0; i < log.size() && travel[i] <= 3.0; ++i, ++n) {
+    valid += log[i].estimate.valid;
+  }
   EXPECT_GT(static_cast<double>(valid) / static_cast<double>(n), 0.75) << valid << " of " << n;
 }
 

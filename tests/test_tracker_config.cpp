@@ -95,7 +95,8 @@ TEST(TrackerConfig, ShippedFileEqualsTheDefaults) {
   expect_same("cluster.min_points", c.cluster.min_points, d.cluster.min_points);
   expect_same("cluster.max_points", c.cluster.max_points, d.cluster.max_points);
   expect_same("model.trunk_max_extent", c.model.trunk_max_extent, d.model.trunk_max_extent);
-  expect_same("model.segment_max_thickness_ratio", c.model.segment_max_thickness_ratio, d.model.segment_max_thickness_ratio);
+  expect_same("model.segment_max_thickness_ratio", c.model.segment_max_thickness_ratio,
+              d.model.segment_max_thickness_ratio);
   expect_same("model.radius_min", c.model.radius_min, d.model.radius_min);
   expect_same("model.radius_max", c.model.radius_max, d.model.radius_max);
   expect_same("model.circle_threshold", c.model.circle_threshold, d.model.circle_threshold);
@@ -103,9 +104,11 @@ TEST(TrackerConfig, ShippedFileEqualsTheDefaults) {
   expect_same("model.segment_sample", c.model.segment_sample, d.model.segment_sample);
   expect_same("selection.seed_length", c.selection.seed_length, d.selection.seed_length);
   expect_same("selection.merge_distance", c.selection.merge_distance, d.selection.merge_distance);
-  expect_same("selection.segment_max_angle", c.selection.segment_max_angle, d.selection.segment_max_angle);
+  expect_same("selection.segment_max_angle", c.selection.segment_max_angle,
+              d.selection.segment_max_angle);
   expect_same("selection.chain_step", c.selection.chain_step, d.selection.chain_step);
-  expect_same("selection.chain_tolerance", c.selection.chain_tolerance, d.selection.chain_tolerance);
+  expect_same("selection.chain_tolerance", c.selection.chain_tolerance,
+              d.selection.chain_tolerance);
   expect_same("selection.lateral_margin", c.selection.lateral_margin, d.selection.lateral_margin);
   expect_same("selection.ahead", c.selection.ahead, d.selection.ahead);
   expect_same("selection.gate", c.selection.gate, d.selection.gate);

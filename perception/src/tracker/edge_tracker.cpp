@@ -406,7 +406,7 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureMode
       // row has ever been seen, from two points: a robot standing beside a
       // trunk, with a weed in front of the row and the next trunk beyond a
       // gap, would otherwise never start. Once acquired, three: past a
-      // row's end two leftovers and a weed would re-acquire a row.
+      // row's end a leftover trunk and a weed would re-acquire a row.
       const std::size_t retry_from = acquired_ ? 3 : 2;
       if (!best && !turned && chain.size() >= retry_from) {
         best = step(forward, 1);
@@ -723,8 +723,8 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
     out.status = note + "structure not reached yet";
   } else {
     out.valid = true;
-    // Until a scan's row holds without the two-point retry (the robot
-    // has driven on and the next trunks are in view), it stays allowed.
+    // The two-point retry stays allowed until a valid scan's chain did
+    // without it (the robot has driven on, the next trunks are in view).
     if (!short_retry) acquired_ = true;
     out.state = proj.state;
     filter(out, f, robot, in.stamp, in.side);

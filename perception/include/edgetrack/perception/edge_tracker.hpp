@@ -253,9 +253,10 @@ class EdgeTracker {
  private:
   EdgeEstimate estimate(const ScanInput& scan);
   void filter(EdgeEstimate& out, const EdgeFit& fit, const data::Pose2& robot, double stamp, control::Side side);
-  // short_retry: set when a two-point chain needed the dead-end retry.
-  std::vector<Eigen::Vector2d> select(const std::vector<StructureModel>& models, const data::Pose2& robot,
-                                      control::Side side, double y_d, bool& short_retry) const;
+  // short_retry: set when a two-point chain grew through the dead-end retry.
+  std::vector<Eigen::Vector2d> select(const std::vector<StructureModel>& models,
+                                      const data::Pose2& robot, control::Side side, double y_d,
+                                      bool& short_retry) const;
   EdgeFit fit(const std::vector<Eigen::Vector2d>& points, const data::Pose2& robot) const;
   // 1/m, |2c| of the consensus quadratic at most: consensus_max_curvature,
   // else 1 / selection.chain_min_radius, else 0.1.
@@ -269,7 +270,9 @@ class EdgeTracker {
   double last_stamp_ = 0.0;
   data::Pose3 last_pose_{};
   bool tracking_ = false;
-  bool acquired_ = false;  // valid without a two-point retry since the start or the last reset
+  // Valid without a two-point retry since the start or the last reset, on
+  // any side (a side switch keeps it: the new side gets the 3-point retry).
+  bool acquired_ = false;
   data::Path2 last_curve_;
   double s_out_ = 0.0;
   double last_y_ = 0.0;
