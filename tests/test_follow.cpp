@@ -36,6 +36,22 @@ std::vector<double> true_travel(const std::vector<FollowStep>& log) {
   return out;
 }
 
+// True travel (m) to the last step with a true state (the row's last trunk;
+// -1 if none) and to the last valid estimate (0 if none).
+struct RowEndTravel {
+  double structure_end = -1.0;
+  double last_valid = 0.0;
+};
+RowEndTravel row_end_travel(const std::vector<FollowStep>& log) {
+  const std::vector<double> travel = true_travel(log);
+  RowEndTravel r;
+  for (std::size_t i = 0; i < log.size(); ++i) {
+    if (log[i].truth) r.structure_end = travel[i];
+    if (log[i].estimate.valid) r.last_valid = travel[i];
+  }
+  return r;
+}
+
 void expect_finite_commands(const std::vector<FollowStep>& log) {
   for (const auto& f : log) {
     const auto& c = f.control.command;
@@ -110,12 +126,7 @@ TEST(Follow, StopsAtTheEndOfTheRow) {
 TEST(Follow, ValidEndsWithinAMetreOfTheLastTrunk) {
   FollowConfig c = short_follow("rows-end", control::RobotKind::FourWheelSteering, 10.0);
   const auto log = run_follow(c);
-  const std::vector<double> travel = true_travel(log);
-  double structure_end = -1.0, last_valid = 0.0;
-  for (std::size_t i = 0; i < log.size(); ++i) {
-    if (log[i].truth) structure_end = travel[i];
-    if (log[i].estimate.valid) last_valid = travel[i];
-  }
+  const auto [structure_end, last_valid] = row_end_travel(log);
   ASSERT_GE(structure_end, 0.0);
   ASSERT_FALSE(log.back().truth.has_value()) << "the run must pass the row's last trunk";
   EXPECT_GT(last_valid, structure_end - 1.0) << "it must have tracked the row up to its end";
@@ -132,12 +143,7 @@ TEST(Follow, ValidEndsWithinAMetreOfTheLastTrunk) {
 TEST(Follow, ARowsLastTrunkEndsTheEstimate) {
   FollowConfig c = short_follow("rows-straight", control::RobotKind::SkidSteer, 40.0, 3);
   const auto log = run_follow(c);
-  const std::vector<double> travel = true_travel(log);
-  double structure_end = -1.0, last_valid = 0.0;
-  for (std::size_t i = 0; i < log.size(); ++i) {
-    if (log[i].truth) structure_end = travel[i];
-    if (log[i].estimate.valid) last_valid = travel[i];
-  }
+  const auto [structure_end, last_valid] = row_end_travel(log);
   ASSERT_GE(structure_end, 0.0);
   ASSERT_FALSE(log.back().truth.has_value()) << "the run must pass the row's last trunk";
   EXPECT_GT(last_valid, structure_end - 1.0) << "it must have tracked the row up to its end";
