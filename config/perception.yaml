@@ -91,6 +91,7 @@ fit:
 validity:
   min_points: 3
   front_margin: 0.6      # m past the last edge point: then invalid (row end)
+  end_step_tolerance: 0.3  # of a median step: where the points keep a rhythm, a longer last step off it (a weed past the end) does not extend the row; 0: off
   back_margin: 4.0       # m before the first one
   max_rms: 0.25          # m
   outlier_min: 0.12      # m

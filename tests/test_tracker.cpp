@@ -194,6 +194,22 @@ TEST(EdgeTracker, ValidEndsWithinAMetreOfTheLastTreeDespiteAWeedPastIt) {
   EXPECT_LE(e.valid_past_end, 1.0);
 }
 
+// rows-end seed 9 (25 m): a weed stands 1.5 tree spacings past the last
+// trunk, near the row's line, and the chain took it for the next tree: valid
+// 1.3 m past the end. A last step between one and two of the row's steps,
+// off both, no longer extends the structure (validity.end_step_tolerance).
+TEST(EdgeTracker, AWeedBetweenTreeStepsPastTheEndDoesNotExtendTheRow) {
+  const Recorded rec = record("rows-end", 25.0, 9);
+  ASSERT_FALSE(rec.frames.back().frenet.has_value()) << "the run must pass the row's end";
+  ep::TrackerConfig off;
+  off.validity.end_step_tolerance = 0.0;
+  const Errors before = run(rec, ep::Method::EdgeTrack, off);
+  ASSERT_GT(before.valid_past_end, 1.0) << "the case this test is about is gone";
+  const Errors e = run(rec, ep::Method::EdgeTrack);
+  EXPECT_LE(e.valid_past_end, 1.0);
+  EXPECT_GE(e.valid_fraction, 0.96);
+}
+
 // The row is static in odom: blending the previous state, carried along the
 // new Γ, into each estimate (StateFilterConfig) damps the jumps between
 // near-tied selections and biases nothing (the robot's motion is exact).

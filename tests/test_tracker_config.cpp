@@ -126,6 +126,8 @@ TEST(TrackerConfig, ShippedFileEqualsTheDefaults) {
   expect_same("validity.outlier_min", c.validity.outlier_min, d.validity.outlier_min);
   expect_same("validity.min_points", c.validity.min_points, d.validity.min_points);
   expect_same("validity.back_margin", c.validity.back_margin, d.validity.back_margin);
+  expect_same("validity.end_step_tolerance", c.validity.end_step_tolerance,
+              d.validity.end_step_tolerance);
   expect_same("validity.max_rms", c.validity.max_rms, d.validity.max_rms);
 }
 
@@ -191,6 +193,10 @@ TEST(TrackerConfig, ErrorsNameTheField) {
               HasSubstr("validity.consensus_threshold_growth"));
   EXPECT_THAT(error_of("validity: {consensus_max_curvature: -0.1}\n"),
               HasSubstr("validity.consensus_max_curvature"));
+  EXPECT_THAT(error_of("validity: {end_step_tolerance: 0.5}\n"),
+              HasSubstr("validity.end_step_tolerance"));
+  EXPECT_THAT(error_of("validity: {end_step_tolerance: -0.1}\n"),
+              HasSubstr("validity.end_step_tolerance"));
   EXPECT_THAT(error_of("accumulate: maybe\n"), HasSubstr("p.yaml:1: accumulate: expected true or false"));
   EXPECT_THAT(error_of("cluster: {min_points: 1e12}\n"), HasSubstr("cluster.min_points: out of the integer range"));
   EXPECT_THAT(error_of("model: {canopy_robust_max_radius: 0}\n"), HasSubstr("model.canopy_robust_max_radius"));

@@ -227,8 +227,12 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
                   {"outlier_min", &Validity::outlier_min},
                   {"min_points", &Validity::min_points},
                   {"front_margin", &Validity::front_margin},
+                  {"end_step_tolerance", &Validity::end_step_tolerance},
                   {"back_margin", &Validity::back_margin},
                   {"max_rms", &Validity::max_rms}});
+    require(r, v, "validity.end_step_tolerance",
+            c.validity.end_step_tolerance >= 0.0 && c.validity.end_step_tolerance < 0.5,
+            "must be in [0, 0.5) (0: off; from 0.5 on every step is on the rhythm)");
     require(r, v, "validity.consensus_threshold", c.validity.consensus_threshold >= 0.0,
             "must be >= 0 (0: no consensus gate)");
     require(r, v, "validity.consensus_prior_gate", c.validity.consensus_prior_gate >= 0.0,

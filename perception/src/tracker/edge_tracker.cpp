@@ -180,6 +180,37 @@ std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector
   return out;
 }
 
+// Where the structure ends along Γ: the last of the sorted arc lengths,
+// unless the points before it keep a rhythm (every step a whole number of
+// median steps, within `tolerance` of one: a row of trees, gaps of missing
+// ones) and the last step breaks it; then the one before. A weed past a
+// row's last trunk is otherwise the row going on; a chain without a rhythm
+// (canopy blobs, a 3D view with one trunk ahead) keeps its last point.
+double structure_end(const std::vector<double>& sorted_s, double tolerance) {
+  const std::size_t n = sorted_s.size();
+  if (tolerance <= 0.0 || n < 4) return sorted_s.back();
+  std::vector<double> steps(n - 2);  // before the last one
+  for (std::size_t i = 1; i + 1 < n; ++i) steps[i - 1] = sorted_s[i] - sorted_s[i - 1];
+  std::vector<double> sorted = steps;
+  const auto mid = sorted.begin() + static_cast<long>(sorted.size() / 2);
+  std::nth_element(sorted.begin(), mid, sorted.end());
+  const double median = *mid;
+  if (!(median > 0.0)) return sorted_s.back();
+  auto off_rhythm = [&](double step) {
+    const double r = step / median;
+    return std::abs(r - std::max(1.0, std::round(r))) > tolerance;
+  };
+  for (double step : steps) {
+    if (off_rhythm(step)) return sorted_s.back();
+  }
+  // Only a last step between one and two of the row's steps, off both: a
+  // shorter one is a post between two trees, a longer one may be a gap of
+  // missing trees (their jitter adds up: rows-gaps seed 11's last tree,
+  // 3.7 median steps past the one before).
+  const double last = (sorted_s[n - 1] - sorted_s[n - 2]) / median;
+  return last > 1.0 + tolerance && last < 2.0 - tolerance ? sorted_s[n - 2] : sorted_s.back();
+}
+
 }  // namespace
 
 const char* to_string(Method m) {
@@ -699,12 +730,13 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
   tracking_ = !implausible;
   if (!implausible) last_curve_ = f.curve;
 
-  double s_first = f.curve.length(), s_last = 0.0;
-  for (const auto& p : out.edge_points) {
-    const double s = f.curve.project({p.x(), p.y(), 0.0}).state.s;
-    s_first = std::min(s_first, s);
-    s_last = std::max(s_last, s);
-  }
+  std::vector<double> along;
+  along.reserve(out.edge_points.size());
+  for (const auto& p : out.edge_points)
+    along.push_back(f.curve.project({p.x(), p.y(), 0.0}).state.s);
+  std::sort(along.begin(), along.end());
+  const double s_first = along.front();
+  const double s_last = structure_end(along, config_.validity.end_step_tolerance);
   const double s = proj.state.s;
   // s continues across scans although each Γ has its own origin.
   if (has_s_) {

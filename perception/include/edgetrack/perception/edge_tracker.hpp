@@ -64,6 +64,12 @@ struct SelectionConfig {
 struct ValidityConfig {
   int min_points = 3;           // edge points needed for an estimate
   double front_margin = 0.6;    // m the reference point may pass the last edge point
+  // Where the edge points keep a rhythm (each step a whole number of median
+  // steps, within this fraction of one: trees, gaps of missing trees), a
+  // last point whose longer step breaks it does not extend the structure: a
+  // weed a step and a half past a row's last trunk is not the row going on
+  // (held-out rows-end seed 13: valid 4.1 m past the end). 0: off.
+  double end_step_tolerance = 0.3;
   double back_margin = 4.0;     // m it may be before the first one
   double max_rms = 0.25;        // m, residual above which the fit is rejected
   double outlier_min = 0.12;    // m: edge points farther than max(this, 3 MAD) off the fit are dropped
