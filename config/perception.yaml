@@ -74,6 +74,7 @@ selection:
   chain_tolerance_per_m: 0.04  # ...plus this per metre of step...
   chain_min_radius: 20.0 # m: ...plus the bend of a row of this radius, the tightest expected (0: none)
   chain_bend_from_mean: true  # ((lever+step)^2 - lever^2)/(2R), lever = end point past the last points' mean (false: step^2/(2R))
+  stretch_follows_bend: true  # the side ends at the heading line bent as a row of R = 2 x chain_min_radius (a row seen from inside its curve); false: at the line
   chain_direction_from_previous: true  # a short chain steps along the previous edge, not the robot's heading
 fit:
   noise_sigma: 0.03      # m, scatter of edge points across the edge: sets the stiffness

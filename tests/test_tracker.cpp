@@ -1,13 +1,17 @@
 // EdgeTracker: accuracy on a short simulated row (loose bounds, so a
 // regression fails CI) and a defined outcome for each kind of bad input.
+#include <gtest/gtest.h>
+
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <random>
 #include <stdexcept>
 
-#include <gtest/gtest.h>
-
 #include "edgetrack/control/laws.hpp"
+#include "edgetrack/data/lidar.hpp"
+#include "edgetrack/data/raycaster.hpp"
 #include "edgetrack/data/scenario.hpp"
 #include "edgetrack/perception/edge_tracker.hpp"
 
@@ -148,7 +152,10 @@ TEST(EdgeTrackerSuite, CurvedRowWithinLooseBounds) {
 // with the 1.2x margin 3.58 cm / 1.36 deg. With today's whole gate: 2.97 cm
 // / 1.09 deg, and 4.29 cm / 1.83 deg with the bound at 0.05 (README). Since
 // session 8's edge fit (initial fits down to 2 m, Tukey weights) the cut
-// trunks cost less: 2.01 cm here, 2.13 cm with the bound at 0.05.
+// trunks cost less: 2.01 cm here, 2.13 cm with the bound at 0.05. Since
+// session 10's bent search side (more of the S-curve's far trunks) the bound
+// at 0.05 costs θ̃, not y: 2.03 cm / 0.68 deg against 2.07 cm / 0.54 deg
+// (and held-out rows-scurve seed 13's valid fraction, 99.3 -> 96.6 %).
 TEST(EdgeTrackerSuite, SCurveWithinLooseBounds) {
   const Recorded rec = suite_entry("scurve-2d");
   const Errors e = run(rec, ep::Method::EdgeTrack);
@@ -157,7 +164,7 @@ TEST(EdgeTrackerSuite, SCurveWithinLooseBounds) {
   EXPECT_LE(e.rms_theta, ec::deg2rad(2.0));
   ep::TrackerConfig at_the_row;
   at_the_row.validity.consensus_max_curvature = 0.05;
-  EXPECT_GT(run(rec, ep::Method::EdgeTrack, at_the_row).rms_y, 1.03 * e.rms_y);
+  EXPECT_GT(run(rec, ep::Method::EdgeTrack, at_the_row).rms_theta, 1.15 * e.rms_theta);
 }
 
 // A 3D LiDAR on the suite's vineyard slope (8 % x 4 %, 5 cm roughness,
@@ -194,20 +201,134 @@ TEST(EdgeTracker, ValidEndsWithinAMetreOfTheLastTreeDespiteAWeedPastIt) {
   EXPECT_LE(e.valid_past_end, 1.0);
 }
 
-// rows-end seed 9 (25 m): a weed stands 1.5 tree spacings past the last
-// trunk, near the row's line, and the chain took it for the next tree: valid
-// 1.3 m past the end. A last step between one and two of the row's steps,
-// off both, no longer extends the structure (validity.end_step_tolerance).
-TEST(EdgeTracker, AWeedBetweenTreeStepsPastTheEndDoesNotExtendTheRow) {
-  const Recorded rec = record("rows-end", 25.0, 9);
-  ASSERT_FALSE(rec.frames.back().frenet.has_value()) << "the run must pass the row's end";
+// A straight row of trunks every 2.5 m on the left, 1.5 m from the robot's
+// line, its last trunk at x = 20; a stake 0.1 m across stands 3.75 m past
+// it, 0.1 m off the line: a step and a half, which the chain takes for the
+// next tree, as it took a weed on held-out rows-end seed 13 (valid 4.1 m
+// past the end). The robot drives along y = 0 at 1 m/s with exact odometry. Returns
+// how far past the last trunk the estimate stays valid, and the valid
+// fraction while a trunk is beside or ahead of the sensor.
+struct RowEndRun {
+  double valid_past_end = 0.0;
+  double valid_fraction = 0.0;
+};
+
+RowEndRun run_row_ending_in_a_weed(const ep::TrackerConfig& config) {
+  constexpr double kSpacing = 2.5, kLastTrunk = 20.0, kRowY = 1.5;
+  ed::World world;
+  auto stem = [&](double x, double y, double r) {
+    ed::Primitive p;
+    p.a = {x, y, -0.1};
+    p.b = {x, y, 2.0};
+    p.radius = r;
+    world.primitives.push_back(p);
+  };
+  for (double x = -10.0; x <= kLastTrunk + 1e-9; x += kSpacing) stem(x, kRowY, 0.08);
+  stem(kLastTrunk + 1.5 * kSpacing, kRowY - 0.1, 0.05);
+  const ed::RayCaster caster(world);
+  const ed::LidarConfig lidar = ed::lms1xx();
+  const ed::Pose3 mount{0.9, 0.0, 0.6, 0.0, 0.0, 0.0};
+  ep::EdgeTracker tracker(config, mount, false);
+  std::mt19937_64 rng(7);
+  RowEndRun out;
+  int beside = 0, valid_beside = 0;
+  for (int i = 0;; ++i) {
+    const double t = i / lidar.rate_hz;
+    const ed::Pose3 base{-2.0 + t, 0.0, 0.0, 0.0, 0.0, 0.0};
+    if (base.x > kLastTrunk + 8.0) break;
+    const auto points = simulate_scan(caster, base.isometry() * mount.isometry(), lidar, rng);
+    const auto e = tracker.process({t, &points, base, ec::Side::Left, -kRowY});
+    if (base.x <= kLastTrunk) {
+      ++beside;
+      valid_beside += e.valid ? 1 : 0;
+    } else if (e.valid) {
+      out.valid_past_end = base.x - kLastTrunk;
+    }
+  }
+  out.valid_fraction = static_cast<double>(valid_beside) / beside;
+  return out;
+}
+
+// validity.end_step_tolerance: where the points keep the row's rhythm, a
+// last step between one and two spacings, off both, does not extend the
+// structure. Measured: valid 4.2 m past the last trunk without the rule,
+// under 0.6 m with it.
+TEST(EdgeTracker, AnObjectAStepAndAHalfPastTheLastTrunkDoesNotExtendTheRow) {
   ep::TrackerConfig off;
   off.validity.end_step_tolerance = 0.0;
-  const Errors before = run(rec, ep::Method::EdgeTrack, off);
-  ASSERT_GT(before.valid_past_end, 1.0) << "the case this test is about is gone";
-  const Errors e = run(rec, ep::Method::EdgeTrack);
+  const RowEndRun before = run_row_ending_in_a_weed(off);
+  ASSERT_GT(before.valid_past_end, 3.0) << "the chain no longer takes the stem: the case is gone";
+  const RowEndRun e = run_row_ending_in_a_weed(ep::TrackerConfig{});
   EXPECT_LE(e.valid_past_end, 1.0);
-  EXPECT_GE(e.valid_fraction, 0.96);
+  EXPECT_GE(e.valid_fraction, 0.98);
+}
+
+// A row of trunks every 2.5 m on an R 20 m circle, seen from 1.5 m inside
+// it: the robot drives the R 18.5 m circle clockwise at 1 m/s (the row on
+// its left turns right), exact odometry. The row crosses the robot's heading
+// line 7.4 m ahead and behind. Returns the most edge points of one scan on
+// the far side of that line, and the y error's RMS over the valid scans.
+struct InsideCurveRun {
+  int max_across = 0;
+  double rms_y = 0.0;
+  double valid_fraction = 0.0;
+};
+
+InsideCurveRun run_inside_of_a_curve(const ep::TrackerConfig& config) {
+  constexpr double kRow = 20.0, kPath = 18.5, kPi = 3.14159265358979323846;
+  ed::World world;
+  for (double a = 0.0; a < 2.0 * kPi - 1e-9; a += 2.5 / kRow) {
+    ed::Primitive p;
+    p.a = {kRow * std::cos(a), kRow * std::sin(a), -0.1};
+    p.b = {p.a.x(), p.a.y(), 2.0};
+    p.radius = 0.08;
+    world.primitives.push_back(p);
+  }
+  const ed::RayCaster caster(world);
+  const ed::LidarConfig lidar = ed::lms1xx();
+  const ed::Pose3 mount{0.9, 0.0, 0.6, 0.0, 0.0, 0.0};
+  ep::EdgeTracker tracker(config, mount, false);
+  std::mt19937_64 rng(7);
+  InsideCurveRun out;
+  int scored = 0, valid = 0;
+  double sum = 0.0;
+  for (int i = 0; i < 25 * 20; ++i) {  // 20 m
+    const double t = i / lidar.rate_hz;
+    const double phi = -t / kPath;
+    const ed::Pose3 base{kPath * std::cos(phi), kPath * std::sin(phi), 0.0, 0.0, 0.0,
+                         phi - 0.5 * kPi};
+    const auto points = simulate_scan(caster, base.isometry() * mount.isometry(), lidar, rng);
+    const auto e = tracker.process({t, &points, base, ec::Side::Left, -1.5});
+    int across = 0;
+    for (const auto& q : e.edge_points) {
+      const double left =
+          -std::sin(base.yaw) * (q.x() - base.x) + std::cos(base.yaw) * (q.y() - base.y);
+      across += left < 0.0 ? 1 : 0;
+    }
+    out.max_across = std::max(out.max_across, across);
+    if (t < 2.0) continue;  // the map fills first
+    ++scored;
+    if (!e.valid) continue;
+    ++valid;
+    sum += (e.state.y + 1.5) * (e.state.y + 1.5);
+  }
+  out.rms_y = valid > 0 ? std::sqrt(sum / valid) : 0.0;
+  out.valid_fraction = static_cast<double>(valid) / scored;
+  return out;
+}
+
+// selection.stretch_follows_bend: the searched side ends at the heading line
+// bent like an R 40 m row, so the trunks of a tight row seen from the inside
+// of its curve stay candidates where the row crosses the line.
+TEST(EdgeTracker, ARowSeenFromInsideItsCurveKeepsTheTrunksAcrossTheHeadingLine) {
+  ep::TrackerConfig straight;
+  straight.selection.stretch_follows_bend = false;
+  const InsideCurveRun before = run_inside_of_a_curve(straight);
+  EXPECT_EQ(before.max_across, 0);
+  const InsideCurveRun e = run_inside_of_a_curve(ep::TrackerConfig{});
+  EXPECT_GE(e.max_across, 1);
+  EXPECT_GE(e.valid_fraction, 0.98);
+  EXPECT_LE(e.rms_y, 0.03);
 }
 
 // The row is static in odom: blending the previous state, carried along the

@@ -36,6 +36,7 @@ TEST(TrackerConfig, ShippedFileEqualsTheDefaults) {
   EXPECT_DOUBLE_EQ(c.map.window, d.map.window);
   EXPECT_DOUBLE_EQ(c.selection.behind, d.selection.behind);
   EXPECT_EQ(c.selection.chain_bend_from_mean, d.selection.chain_bend_from_mean);
+  EXPECT_EQ(c.selection.stretch_follows_bend, d.selection.stretch_follows_bend);
   EXPECT_EQ(c.selection.chain_direction_from_previous, d.selection.chain_direction_from_previous);
   EXPECT_DOUBLE_EQ(c.filter.length, d.filter.length);
   EXPECT_DOUBLE_EQ(c.filter.time, d.filter.time);
@@ -151,6 +152,9 @@ TEST(TrackerConfig, IndoorProfileKeepsPostsAndDropsTheRowOnlyGates) {
   EXPECT_EQ(c.selection.chain_bend_from_mean, p.selection.chain_bend_from_mean);
   EXPECT_FALSE(c.selection.chain_bend_from_mean);
   EXPECT_TRUE(d.selection.chain_bend_from_mean);
+  EXPECT_EQ(c.selection.stretch_follows_bend, p.selection.stretch_follows_bend);
+  EXPECT_FALSE(c.selection.stretch_follows_bend);
+  EXPECT_TRUE(d.selection.stretch_follows_bend);
   EXPECT_EQ(c.selection.chain_direction_from_previous, p.selection.chain_direction_from_previous);
   EXPECT_FALSE(c.selection.chain_direction_from_previous);
   EXPECT_DOUBLE_EQ(c.filter.length, p.filter.length);

@@ -291,8 +291,20 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureMode
     }
     return s;
   };
-  auto in_stretch = [&](const Eigen::Vector2d& r) {
-    return r.x() >= -c.behind && r.x() <= c.ahead && sign * r.y() > 0.0;
+  // The side ends at the robot's heading line bent like a row of twice the
+  // tightest radius. Seen from the inside of an R 20 m curve, a row 1.4 m
+  // beside the robot crosses the heading line 7.5 m ahead and behind: the
+  // straight boundary cut its trunks there (held-out S-curves: a chain
+  // short of trunks, episodes up to 44 cm). Bent at R 40 m, the boundary
+  // keeps that row in for 10.6 m, past `behind`; the full bend let more of
+  // the far side in (suite scurve-2d 2.16 against 2.07 cm).
+  const double bend =
+      c.stretch_follows_bend && c.chain_min_radius > 0.0 ? 0.25 / c.chain_min_radius : 0.0;
+  // Trunks and posts only: a wall's segment ahead, across the heading line,
+  // is a corner for the turn logic below, not more of the row.
+  auto in_stretch = [&](const Eigen::Vector2d& r, bool trunk) {
+    const double side_limit = trunk ? -bend * r.x() * r.x() : 0.0;
+    return r.x() >= -c.behind && r.x() <= c.ahead && sign * r.y() > side_limit;
   };
   // Candidates on the side, in the searched stretch; two centres closer than
   // merge_distance are one trunk split in two clusters. Segments across the
@@ -308,7 +320,7 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureMode
     }
     for (const auto& p : m.edge_points) {
       const Eigen::Vector2d r = to_robot(p, robot);
-      if (!in_stretch(r)) continue;
+      if (!in_stretch(r, !segment)) continue;
       bool merged = false;
       for (auto& k : all) {
         if ((k.p - p).norm() < c.merge_distance) {
@@ -331,7 +343,9 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureMode
   const double reach = std::max(std::abs(y_d), tracking ? std::abs(last_y_) : 0.0) + c.lateral_margin;
   std::vector<const Cand*> seeds;
   for (const auto& k : all) {
-    if (std::abs(k.r.x()) <= c.seed_length && sign * k.r.y() <= reach) seeds.push_back(&k);
+    // Seeds on the side proper: a weed across the heading line is nearer.
+    if (std::abs(k.r.x()) <= c.seed_length && sign * k.r.y() > 0.0 && sign * k.r.y() <= reach)
+      seeds.push_back(&k);
   }
   std::sort(seeds.begin(), seeds.end(),
             [&](const Cand* a, const Cand* b) { return sign * a->r.y() < sign * b->r.y(); });
@@ -482,7 +496,7 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureMode
     for (std::size_t i = 0; i < t.edge_points.size(); ++i) {
       const Eigen::Vector2d& p = t.edge_points[from_a ? i : t.edge_points.size() - 1 - i];
       const Eigen::Vector2d r = to_robot(p, robot);
-      if (in_stretch(r) && (p - e).norm() > 1e-6) {
+      if (in_stretch(r, false) && (p - e).norm() > 1e-6) {
         corner.push_back({r, p, 1.0, static_cast<int>(best)});
         chain.push_back(&corner.back());
       }

@@ -52,6 +52,11 @@ struct SelectionConfig {
   // point's distance past that mean (false: step²/(2R) from the end point,
   // which stopped the chain at an S-curve's bend: noisy-2d 5.71 -> 2.27 cm).
   bool chain_bend_from_mean = true;
+  // The searched side ends at the robot's heading line bent like a row of
+  // twice the tightest radius, y = -x²/(4 chain_min_radius), not at the
+  // line itself: a row seen from the inside of its curve stays in (false:
+  // the heading line, the indoor profile).
+  bool stretch_follows_bend = true;
   // While tracking, a chain end whose last points span too little for an
   // axis of their own (a single seed, a start or a gap) steps along the
   // previous Γ's direction there instead of the robot's heading: at a row's
@@ -213,6 +218,7 @@ inline TrackerConfig indoor_profile(TrackerConfig base = {}) {
   base.validity.max_curvature = 0.0;
   base.selection.behind = 6.0;
   base.selection.chain_bend_from_mean = false;
+  base.selection.stretch_follows_bend = false;  // walls ahead cross the heading line
   base.selection.chain_direction_from_previous = false;
   base.filter.length = 0.0;
   base.fit.robust_fit = false;  // a wall's corner points keep their pull
