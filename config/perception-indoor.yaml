@@ -18,8 +18,8 @@
 #    corners; with the rows' setting the sanitizer build (other rounding)
 #    left the circle of shelf legs by 0.5 m and stopped;
 #  - selection.stretch_follows_bend false: the searched side ends at the
-#    robot's heading line, as up to session 9 (the rows' bent boundary moved
-#    the course's perception: 95 % valid, not 98.5);
+#    robot's heading line, as up to session 9 (bent as for rows, it let
+#    more of the shelf-leg circle in: the closed loop 95 % valid, not 98.5);
 #  - selection.chain_direction_from_previous false and filter.length 0:
 #    corners and side switches change the perceived structure for real;
 #    with either row setting the course stopped at an obstacle (19.9 m);
@@ -37,7 +37,7 @@ map:
 selection:
   behind: 6.0            # structures round the corners passed stay out
   chain_bend_from_mean: false  # the chain's bend allowance from the end point
-  stretch_follows_bend: false  # the side ends at the heading line (walls ahead cross it)
+  stretch_follows_bend: false  # the side ends at the heading line (shelf legs are trunk candidates)
   chain_direction_from_previous: false  # short chains step along the robot's heading
 filter:
   length: 0.0            # no state filter

@@ -8,6 +8,8 @@
 #include <optional>
 #include <random>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "edgetrack/control/laws.hpp"
 #include "edgetrack/data/lidar.hpp"
@@ -249,6 +251,35 @@ RowEndRun run_row_ending_in_a_weed(const ep::TrackerConfig& config) {
   return out;
 }
 
+// The end of the structure from sorted arc lengths: a last step between one
+// and two median steps, off both, after steps that keep the rhythm, is cut.
+TEST(StructureEnd, CutsOnlyALastStepBetweenOneAndTwoTreeSteps) {
+  using ep::detail::structure_end;
+  const std::vector<double> row{0.0, 2.5, 5.0, 7.5};
+  auto with_last = [&](double steps) {
+    std::vector<double> s = row;
+    s.push_back(7.5 + steps * 2.5);
+    return s;
+  };
+  EXPECT_TRUE(std::isnan(structure_end({}, 0.3)));
+  EXPECT_DOUBLE_EQ(structure_end({0.0, 2.5, 6.25}, 0.3), 6.25);  // two steps: no rhythm to judge
+  EXPECT_DOUBLE_EQ(structure_end(with_last(1.5), 0.3), 7.5);     // a weed a step and a half on
+  EXPECT_DOUBLE_EQ(structure_end(with_last(1.31), 0.3), 7.5);
+  EXPECT_DOUBLE_EQ(structure_end(with_last(1.69), 0.3), 7.5);
+  EXPECT_DOUBLE_EQ(structure_end(with_last(1.29), 0.3), with_last(1.29).back());  // a jittered tree
+  EXPECT_DOUBLE_EQ(structure_end(with_last(1.71), 0.3), with_last(1.71).back());  // one missing
+  EXPECT_DOUBLE_EQ(structure_end(with_last(2.0), 0.3), 12.5);
+  EXPECT_DOUBLE_EQ(structure_end(with_last(3.7), 0.3), with_last(3.7).back());  // a gap's jitter
+  EXPECT_DOUBLE_EQ(structure_end(with_last(0.5), 0.3), with_last(0.5).back());  // a post
+  EXPECT_DOUBLE_EQ(structure_end(with_last(1.5), 0.0), with_last(1.5).back());  // off
+  // A post's half step before the end breaks the rhythm: nothing is judged.
+  EXPECT_DOUBLE_EQ(structure_end({0.0, 2.5, 3.75, 6.25, 10.0}, 0.3), 10.0);
+  // Gaps of missing trees keep the rhythm.
+  EXPECT_DOUBLE_EQ(structure_end({0.0, 2.5, 7.5, 10.0, 13.75}, 0.3), 10.0);
+  // Repeated arc lengths (a median step of 0) judge nothing.
+  EXPECT_DOUBLE_EQ(structure_end({1.0, 1.0, 1.0, 1.0, 5.0}, 0.3), 5.0);
+}
+
 // validity.end_step_tolerance: where the points keep the row's rhythm, a
 // last step between one and two spacings, off both, does not extend the
 // structure. Measured: valid 4.2 m past the last trunk without the rule,
@@ -263,54 +294,71 @@ TEST(EdgeTracker, AnObjectAStepAndAHalfPastTheLastTrunkDoesNotExtendTheRow) {
   EXPECT_GE(e.valid_fraction, 0.98);
 }
 
-// A row of trunks every 2.5 m on an R 20 m circle, seen from 1.5 m inside
-// it: the robot drives the R 18.5 m circle clockwise at 1 m/s (the row on
-// its left turns right), exact odometry. The row crosses the robot's heading
-// line 7.4 m ahead and behind. Returns the most edge points of one scan on
-// the far side of that line, and the y error's RMS over the valid scans.
-struct InsideCurveRun {
-  int max_across = 0;
-  double rms_y = 0.0;
+// Rows of trunks about 2.5 m apart on circles round the origin; the robot
+// drives the circle of radius `path` at 1 m/s for 20 m with exact odometry,
+// clockwise or not, following the row of radius `followed` on `side`.
+struct CircleCourse {
+  double path = 18.5;
+  bool clockwise = true;
+  double followed = 20.0;
+  std::vector<double> rows{20.0};
+  ec::Side side = ec::Side::Left;
+};
+
+struct CircleRun {
+  int max_across = 0;        // most edge points of one scan across the heading line
+  double max_off_row = 0.0;  // m: farthest edge point from the followed circle
+  double rms_y = 0.0;        // over the valid scans after the first 2 m
   double valid_fraction = 0.0;
 };
 
-InsideCurveRun run_inside_of_a_curve(const ep::TrackerConfig& config) {
-  constexpr double kRow = 20.0, kPath = 18.5, kPi = 3.14159265358979323846;
+CircleRun run_circle(const CircleCourse& course, const ep::TrackerConfig& config) {
+  constexpr double kPi = 3.14159265358979323846;
   ed::World world;
-  for (double a = 0.0; a < 2.0 * kPi - 1e-9; a += 2.5 / kRow) {
-    ed::Primitive p;
-    p.a = {kRow * std::cos(a), kRow * std::sin(a), -0.1};
-    p.b = {p.a.x(), p.a.y(), 2.0};
-    p.radius = 0.08;
-    world.primitives.push_back(p);
+  for (double radius : course.rows) {
+    const int n = static_cast<int>(std::lround(2.0 * kPi * radius / 2.5));
+    for (int k = 0; k < n; ++k) {
+      const double a = 2.0 * kPi * k / n;
+      ed::Primitive p;
+      p.a = {radius * std::cos(a), radius * std::sin(a), -0.1};
+      p.b = {p.a.x(), p.a.y(), 2.0};
+      p.radius = 0.08;
+      world.primitives.push_back(p);
+    }
   }
   const ed::RayCaster caster(world);
   const ed::LidarConfig lidar = ed::lms1xx();
   const ed::Pose3 mount{0.9, 0.0, 0.6, 0.0, 0.0, 0.0};
   ep::EdgeTracker tracker(config, mount, false);
+  const double y_d = course.side == ec::Side::Left ? -std::abs(course.followed - course.path)
+                                                   : std::abs(course.followed - course.path);
+  const double turn = course.clockwise ? -1.0 : 1.0;
   std::mt19937_64 rng(7);
-  InsideCurveRun out;
+  CircleRun out;
   int scored = 0, valid = 0;
   double sum = 0.0;
-  for (int i = 0; i < 25 * 20; ++i) {  // 20 m
+  const int scans = static_cast<int>(20.0 * lidar.rate_hz);
+  for (int i = 0; i < scans; ++i) {
     const double t = i / lidar.rate_hz;
-    const double phi = -t / kPath;
-    const ed::Pose3 base{kPath * std::cos(phi), kPath * std::sin(phi), 0.0, 0.0, 0.0,
-                         phi - 0.5 * kPi};
+    const double phi = turn * t / course.path;
+    const ed::Pose3 base{course.path * std::cos(phi), course.path * std::sin(phi), 0.0, 0.0, 0.0,
+                         phi + turn * 0.5 * kPi};
     const auto points = simulate_scan(caster, base.isometry() * mount.isometry(), lidar, rng);
-    const auto e = tracker.process({t, &points, base, ec::Side::Left, -1.5});
+    const auto e = tracker.process({t, &points, base, course.side, y_d});
+    const double sign = course.side == ec::Side::Left ? 1.0 : -1.0;
     int across = 0;
     for (const auto& q : e.edge_points) {
       const double left =
           -std::sin(base.yaw) * (q.x() - base.x) + std::cos(base.yaw) * (q.y() - base.y);
-      across += left < 0.0 ? 1 : 0;
+      across += sign * left < 0.0 ? 1 : 0;
+      out.max_off_row = std::max(out.max_off_row, std::abs(q.norm() - course.followed));
     }
     out.max_across = std::max(out.max_across, across);
     if (t < 2.0) continue;  // the map fills first
     ++scored;
     if (!e.valid) continue;
     ++valid;
-    sum += (e.state.y + 1.5) * (e.state.y + 1.5);
+    sum += (e.state.y - y_d) * (e.state.y - y_d);
   }
   out.rms_y = valid > 0 ? std::sqrt(sum / valid) : 0.0;
   out.valid_fraction = static_cast<double>(valid) / scored;
@@ -319,15 +367,43 @@ InsideCurveRun run_inside_of_a_curve(const ep::TrackerConfig& config) {
 
 // selection.stretch_follows_bend: the searched side ends at the heading line
 // bent like an R 40 m row, so the trunks of a tight row seen from the inside
-// of its curve stay candidates where the row crosses the line.
+// of its curve stay candidates where the row crosses the line (7.6 m ahead
+// and behind, 1.5 m inside an R 20 m row), on either side. Measured (left):
+// up to 4 edge points across the line, none with the straight line; y RMS
+// 4.6 -> 4.4 mm.
 TEST(EdgeTracker, ARowSeenFromInsideItsCurveKeepsTheTrunksAcrossTheHeadingLine) {
   ep::TrackerConfig straight;
   straight.selection.stretch_follows_bend = false;
-  const InsideCurveRun before = run_inside_of_a_curve(straight);
-  EXPECT_EQ(before.max_across, 0);
-  const InsideCurveRun e = run_inside_of_a_curve(ep::TrackerConfig{});
-  EXPECT_GE(e.max_across, 1);
-  EXPECT_GE(e.valid_fraction, 0.98);
+  CircleCourse right_side;
+  right_side.clockwise = false;  // the outer row is on the robot's right
+  right_side.side = ec::Side::Right;
+  for (const CircleCourse& course : {CircleCourse{}, right_side}) {
+    const std::string name = course.side == ec::Side::Left ? "left" : "right";
+    EXPECT_EQ(run_circle(course, straight).max_across, 0) << name;
+    const CircleRun e = run_circle(course, ep::TrackerConfig{});
+    EXPECT_GE(e.max_across, 1) << name;
+    EXPECT_LE(e.max_off_row, 0.15) << name;
+    EXPECT_GE(e.valid_fraction, 0.98) << name;
+    EXPECT_LE(e.rms_y, 0.03) << name;
+  }
+}
+
+// The bent side lets more of the far side in: following the inner row of a
+// left turn (R 20 m, the robot 1.5 m outside it), the row across the alley
+// (R 24 m, 2.5 m to the right) curves towards the heading line and enters
+// the searched stretch 8 m ahead. It must never join the edge, nor cost
+// what the run without it gets (measured: 97.8 % valid with it, 97.1 %
+// without; 5.0 mm y RMS).
+TEST(EdgeTracker, TheFarRowAcrossTheHeadingLineNeverJoinsTheEdge) {
+  CircleCourse inner;
+  inner.path = 21.5;
+  inner.clockwise = false;  // turning left: the inner row on the left
+  const CircleRun alone = run_circle(inner, ep::TrackerConfig{});
+  inner.rows = {20.0, 24.0};
+  const CircleRun e = run_circle(inner, ep::TrackerConfig{});
+  EXPECT_LE(e.max_off_row, 0.15);
+  EXPECT_GE(e.valid_fraction, alone.valid_fraction - 0.01);
+  EXPECT_LE(e.rms_y, alone.rms_y + 0.005);
   EXPECT_LE(e.rms_y, 0.03);
 }
 

@@ -1,16 +1,16 @@
 #include "edgetrack/perception/edge_tracker.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
-#include <deque>
 #include <cmath>
+#include <deque>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
-
-#include <Eigen/Eigenvalues>
-#include <Eigen/Geometry>
 
 namespace edgetrack::perception {
 namespace {
@@ -180,17 +180,19 @@ std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector
   return out;
 }
 
-// Where the structure ends along Γ: the last of the sorted arc lengths,
-// unless the points before it keep a rhythm (every step a whole number of
-// median steps, within `tolerance` of one: a row of trees, gaps of missing
-// ones) and the last step breaks it; then the one before. A weed past a
-// row's last trunk is otherwise the row going on; a chain without a rhythm
-// (canopy blobs, a 3D view with one trunk ahead) keeps its last point.
-double structure_end(const std::vector<double>& sorted_s, double tolerance) {
+}  // namespace
+
+// A weed past a row's last trunk would otherwise be the row going on; a
+// chain without a rhythm (canopy blobs, a 3D view with one trunk ahead)
+// keeps its last point.
+double detail::structure_end(const std::vector<double>& sorted_s, double tolerance) {
   const std::size_t n = sorted_s.size();
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   if (tolerance <= 0.0 || n < 4) return sorted_s.back();
   std::vector<double> steps(n - 2);  // before the last one
   for (std::size_t i = 1; i + 1 < n; ++i) steps[i - 1] = sorted_s[i] - sorted_s[i - 1];
+  // With an even count the upper of the two middle steps: a longer median
+  // judges fewer last steps off the rhythm.
   std::vector<double> sorted = steps;
   const auto mid = sorted.begin() + static_cast<long>(sorted.size() / 2);
   std::nth_element(sorted.begin(), mid, sorted.end());
@@ -210,8 +212,6 @@ double structure_end(const std::vector<double>& sorted_s, double tolerance) {
   const double last = (sorted_s[n - 1] - sorted_s[n - 2]) / median;
   return last > 1.0 + tolerance && last < 2.0 - tolerance ? sorted_s[n - 2] : sorted_s.back();
 }
-
-}  // namespace
 
 const char* to_string(Method m) {
   switch (m) {
@@ -293,17 +293,17 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureMode
   };
   // The side ends at the robot's heading line bent like a row of twice the
   // tightest radius. Seen from the inside of an R 20 m curve, a row 1.4 m
-  // beside the robot crosses the heading line 7.5 m ahead and behind: the
+  // beside the robot crosses the heading line 7.35 m ahead and behind: the
   // straight boundary cut its trunks there (held-out S-curves: a chain
   // short of trunks, episodes up to 44 cm). Bent at R 40 m, the boundary
-  // keeps that row in for 10.6 m, past `behind`; the full bend let more of
-  // the far side in (suite scurve-2d 2.16 against 2.07 cm).
-  const double bend =
+  // keeps that row in for 9.9 m, nearly all of `behind`; the full bend let
+  // more of the far side in (suite scurve-2d 2.16 against 2.07 cm).
+  const double side_bend =
       c.stretch_follows_bend && c.chain_min_radius > 0.0 ? 0.25 / c.chain_min_radius : 0.0;
   // Trunks and posts only: a wall's segment ahead, across the heading line,
   // is a corner for the turn logic below, not more of the row.
   auto in_stretch = [&](const Eigen::Vector2d& r, bool trunk) {
-    const double side_limit = trunk ? -bend * r.x() * r.x() : 0.0;
+    const double side_limit = trunk ? -side_bend * r.x() * r.x() : 0.0;
     return r.x() >= -c.behind && r.x() <= c.ahead && sign * r.y() > side_limit;
   };
   // Candidates on the side, in the searched stretch; two centres closer than
@@ -749,8 +749,8 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
   for (const auto& p : out.edge_points)
     along.push_back(f.curve.project({p.x(), p.y(), 0.0}).state.s);
   std::sort(along.begin(), along.end());
-  const double s_first = along.front();
-  const double s_last = structure_end(along, config_.validity.end_step_tolerance);
+  const double s_first = along.empty() ? 0.0 : along.front();
+  const double s_last = detail::structure_end(along, config_.validity.end_step_tolerance);
   const double s = proj.state.s;
   // s continues across scans although each Γ has its own origin.
   if (has_s_) {

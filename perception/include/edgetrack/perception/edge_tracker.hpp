@@ -198,12 +198,11 @@ struct TrackerConfig {
 // The indoor profile (config/perception-indoor.yaml holds the same): walls,
 // boxes and shelf legs instead of tree rows. Every hit gets its own ray
 // (the thinned rays of the row profile lost the 4 cm legs: the course was
-// not completed), posts of one or two voxel columns are candidates, and the two gates made for rows are off (the
-// quadratic consensus cuts corners and the leg circle, c = 0.33 1/m; walls
-// turn corners harder than max_curvature). The selection looks 6 m back, not
-// the rows' 10 (walls round the corners passed bent Γ: course not completed),
-// and chains with the bend from the end point (walls are straight between
-// corners; with the rows' bend from the mean the sanitizer build, whose
+// not completed), posts of one or two voxel columns are candidates, and the two gates made for rows
+// are off (the quadratic consensus cuts corners and the leg circle, c = 0.33 1/m; walls turn
+// corners harder than max_curvature). The selection looks 6 m back, not the rows' 10 (walls round
+// the corners passed bent Γ: course not completed), and chains with the bend from the end point
+// (walls are straight between corners; with the rows' bend from the mean the sanitizer build, whose
 // rounding differs, left the shelf-leg circle by 0.5 m and stopped). Short
 // chains step along the robot's heading and the state is not filtered: with
 // either row setting the course stopped at an obstacle (19.9 m of 25.3),
@@ -211,6 +210,9 @@ struct TrackerConfig {
 // The edge fit's robust_fit is off: at a 90-degree corner its Tukey weights
 // drop the corner's own points (the cut grows from 0.48 to 1.25 m, test
 // DenseWallWithCorner).
+// The searched side ends at the straight heading line: bent as for rows, it
+// let more of the shelf-leg circle (trunk candidates) in and the closed
+// loop was valid on 95.2 % of its scans, not 98.5.
 inline TrackerConfig indoor_profile(TrackerConfig base = {}) {
   base.map.ray_angle = 0.0;  // a ray to every hit: with one per direction cell the legs were lost
   base.cluster.post_min_support = 8;
@@ -218,7 +220,8 @@ inline TrackerConfig indoor_profile(TrackerConfig base = {}) {
   base.validity.max_curvature = 0.0;
   base.selection.behind = 6.0;
   base.selection.chain_bend_from_mean = false;
-  base.selection.stretch_follows_bend = false;  // walls ahead cross the heading line
+  base.selection.stretch_follows_bend =
+      false;  // shelf legs are trunk candidates: the course lost validity
   base.selection.chain_direction_from_previous = false;
   base.filter.length = 0.0;
   base.fit.robust_fit = false;  // a wall's corner points keep their pull
@@ -298,5 +301,14 @@ class EdgeTracker {
   };
   std::optional<Filtered> filtered_;  // empty: no filter history (start, reset, invalid scan)
 };
+
+namespace detail {
+// Where the structure ends along Γ (validity.end_step_tolerance): the last
+// of the sorted arc lengths, unless the steps before it keep a rhythm (each
+// a whole number of median steps, within `tolerance` of one; at least two
+// steps) and the last step lies strictly between 1 + tolerance and
+// 2 - tolerance median steps; then the one before. NaN for no points.
+double structure_end(const std::vector<double>& sorted_s, double tolerance);
+}  // namespace detail
 
 }  // namespace edgetrack::perception
