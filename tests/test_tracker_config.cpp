@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include <yaml-cpp/yaml.h>
+
 #include "common/robot_config.hpp"
 #include "common/tracker_config.hpp"
 
@@ -30,8 +32,18 @@ void expect_same_values(const edgetrack::perception::TrackerConfig& got,
 }
 
 TEST(TrackerConfig, ShippedFileEqualsTheDefaults) {
-  const auto c = ea::load_tracker_config(std::string(EDGETRACK_SOURCE_DIR) + "/config/perception.yaml");
-  expect_same_values(c, edgetrack::perception::TrackerConfig{}, "config/perception.yaml");
+  const std::string path = std::string(EDGETRACK_SOURCE_DIR) + "/config/perception.yaml";
+  expect_same_values(ea::load_tracker_config(path), edgetrack::perception::TrackerConfig{},
+                     "config/perception.yaml");
+  // ...and writes every key out (it is the reference users copy from).
+  const YAML::Node file = YAML::LoadFile(path);
+  EXPECT_TRUE(file["method"].IsDefined());
+  for (const auto& [name, value] : ea::tracker_config_values(edgetrack::perception::TrackerConfig{})) {
+    const auto dot = name.find('.');
+    const YAML::Node node =
+        dot == std::string::npos ? file[name] : file[name.substr(0, dot)][name.substr(dot + 1)];
+    EXPECT_TRUE(node.IsDefined()) << name << " is not in config/perception.yaml";
+  }
 }
 
 // The listing holds every section and the keys read last in each (a table

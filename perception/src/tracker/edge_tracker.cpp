@@ -1,7 +1,5 @@
 #include "edgetrack/perception/edge_tracker.hpp"
 
-#include <Eigen/Eigenvalues>
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,6 +9,9 @@
 #include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 
 namespace edgetrack::perception {
 namespace {
@@ -749,7 +750,8 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
   for (const auto& p : out.edge_points)
     along.push_back(f.curve.project({p.x(), p.y(), 0.0}).state.s);
   std::sort(along.begin(), along.end());
-  const double s_first = along.empty() ? 0.0 : along.front();
+  // No points: both NaN, and the tests below call the scan invalid.
+  const double s_first = along.empty() ? std::numeric_limits<double>::quiet_NaN() : along.front();
   const double s_last = detail::structure_end(along, config_.validity.end_step_tolerance);
   const double s = proj.state.s;
   // s continues across scans although each Γ has its own origin.
@@ -763,9 +765,9 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
   last_xy_ = {robot.x, robot.y};
   if (implausible) {
     out.status = note + "implausible curvature at the robot";
-  } else if (s > s_last + config_.validity.front_margin) {
+  } else if (!(s <= s_last + config_.validity.front_margin)) {
     out.status = note + "past the end of the structure";
-  } else if (s < s_first - config_.validity.back_margin) {
+  } else if (!(s >= s_first - config_.validity.back_margin)) {
     out.status = note + "structure not reached yet";
   } else {
     out.valid = true;

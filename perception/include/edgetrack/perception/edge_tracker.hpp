@@ -198,12 +198,14 @@ struct TrackerConfig {
 // The indoor profile (config/perception-indoor.yaml holds the same): walls,
 // boxes and shelf legs instead of tree rows. Every hit gets its own ray
 // (the thinned rays of the row profile lost the 4 cm legs: the course was
-// not completed), posts of one or two voxel columns are candidates, and the two gates made for rows
-// are off (the quadratic consensus cuts corners and the leg circle, c = 0.33 1/m; walls turn
-// corners harder than max_curvature). The selection looks 6 m back, not the rows' 10 (walls round
-// the corners passed bent Γ: course not completed), and chains with the bend from the end point
-// (walls are straight between corners; with the rows' bend from the mean the sanitizer build, whose
-// rounding differs, left the shelf-leg circle by 0.5 m and stopped). Short
+// not completed), posts of one or two voxel columns are candidates, and the
+// two gates made for rows are off (the quadratic consensus cuts corners and
+// the leg circle, c = 0.33 1/m; walls turn corners harder than
+// max_curvature). The selection looks 6 m back, not the rows' 10 (walls
+// round the corners passed bent Γ: course not completed), and chains with
+// the bend from the end point (walls are straight between corners; with the
+// rows' bend from the mean the sanitizer build, whose rounding differs,
+// left the shelf-leg circle by 0.5 m and stopped). Short
 // chains step along the robot's heading and the state is not filtered: with
 // either row setting the course stopped at an obstacle (19.9 m of 25.3),
 // corners and side switches change the perceived structure legitimately.
@@ -220,8 +222,7 @@ inline TrackerConfig indoor_profile(TrackerConfig base = {}) {
   base.validity.max_curvature = 0.0;
   base.selection.behind = 6.0;
   base.selection.chain_bend_from_mean = false;
-  base.selection.stretch_follows_bend =
-      false;  // shelf legs are trunk candidates: the course lost validity
+  base.selection.stretch_follows_bend = false;  // shelf legs are trunk candidates
   base.selection.chain_direction_from_previous = false;
   base.filter.length = 0.0;
   base.fit.robust_fit = false;  // a wall's corner points keep their pull
