@@ -210,6 +210,28 @@ TEST(EdgeTracker, ValidEndsWithinAMetreOfTheLastTreeDespiteAWeedPastIt) {
 // past the end). The robot drives along y = 0 at 1 m/s with exact odometry. Returns
 // how far past the last trunk the estimate stays valid, and the valid
 // fraction while a trunk is beside or ahead of the sensor.
+// A vertical trunk (or stake) of radius r standing at (x, y).
+void add_trunk(ed::World& world, double x, double y, double r) {
+  ed::Primitive p;
+  p.a = {x, y, -0.1};
+  p.b = {x, y, 2.0};
+  p.radius = r;
+  world.primitives.push_back(p);
+}
+
+// The 2D scanner of the row worlds (LMS1xx-like, 0.9 m ahead of the
+// reference point, 0.6 m up) in a hand-built world; a fixed seed.
+struct ScannerRig {
+  explicit ScannerRig(const ed::World& world) : caster(world) {}
+  std::vector<Eigen::Vector3f> scan(const ed::Pose3& base) {
+    return simulate_scan(caster, base.isometry() * mount.isometry(), lidar, rng);
+  }
+  const ed::RayCaster caster;
+  const ed::LidarConfig lidar = ed::lms1xx();
+  const ed::Pose3 mount{0.9, 0.0, 0.6, 0.0, 0.0, 0.0};
+  std::mt19937_64 rng{7};
+};
+
 struct RowEndRun {
   double valid_past_end = 0.0;
   double valid_fraction = 0.0;
@@ -218,27 +240,17 @@ struct RowEndRun {
 RowEndRun run_row_ending_in_a_weed(const ep::TrackerConfig& config) {
   constexpr double kSpacing = 2.5, kLastTrunk = 20.0, kRowY = 1.5;
   ed::World world;
-  auto stem = [&](double x, double y, double r) {
-    ed::Primitive p;
-    p.a = {x, y, -0.1};
-    p.b = {x, y, 2.0};
-    p.radius = r;
-    world.primitives.push_back(p);
-  };
-  for (double x = -10.0; x <= kLastTrunk + 1e-9; x += kSpacing) stem(x, kRowY, 0.08);
-  stem(kLastTrunk + 1.5 * kSpacing, kRowY - 0.1, 0.05);
-  const ed::RayCaster caster(world);
-  const ed::LidarConfig lidar = ed::lms1xx();
-  const ed::Pose3 mount{0.9, 0.0, 0.6, 0.0, 0.0, 0.0};
-  ep::EdgeTracker tracker(config, mount, false);
-  std::mt19937_64 rng(7);
+  for (double x = -10.0; x <= kLastTrunk + 1e-9; x += kSpacing) add_trunk(world, x, kRowY, 0.08);
+  add_trunk(world, kLastTrunk + 1.5 * kSpacing, kRowY - 0.1, 0.05);
+  ScannerRig rig(world);
+  ep::EdgeTracker tracker(config, rig.mount, false);
   RowEndRun out;
   int beside = 0, valid_beside = 0;
   for (int i = 0;; ++i) {
-    const double t = i / lidar.rate_hz;
+    const double t = i / rig.lidar.rate_hz;
     const ed::Pose3 base{-2.0 + t, 0.0, 0.0, 0.0, 0.0, 0.0};
     if (base.x > kLastTrunk + 8.0) break;
-    const auto points = simulate_scan(caster, base.isometry() * mount.isometry(), lidar, rng);
+    const auto points = rig.scan(base);
     const auto e = tracker.process({t, &points, base, ec::Side::Left, -kRowY});
     if (base.x <= kLastTrunk) {
       ++beside;
@@ -319,31 +331,24 @@ CircleRun run_circle(const CircleCourse& course, const ep::TrackerConfig& config
     const int n = static_cast<int>(std::lround(2.0 * kPi * radius / 2.5));
     for (int k = 0; k < n; ++k) {
       const double a = 2.0 * kPi * k / n;
-      ed::Primitive p;
-      p.a = {radius * std::cos(a), radius * std::sin(a), -0.1};
-      p.b = {p.a.x(), p.a.y(), 2.0};
-      p.radius = 0.08;
-      world.primitives.push_back(p);
+      add_trunk(world, radius * std::cos(a), radius * std::sin(a), 0.08);
     }
   }
-  const ed::RayCaster caster(world);
-  const ed::LidarConfig lidar = ed::lms1xx();
-  const ed::Pose3 mount{0.9, 0.0, 0.6, 0.0, 0.0, 0.0};
-  ep::EdgeTracker tracker(config, mount, false);
+  ScannerRig rig(world);
+  ep::EdgeTracker tracker(config, rig.mount, false);
   const double y_d = course.side == ec::Side::Left ? -std::abs(course.followed - course.path)
                                                    : std::abs(course.followed - course.path);
   const double turn = course.clockwise ? -1.0 : 1.0;
-  std::mt19937_64 rng(7);
   CircleRun out;
   int scored = 0, valid = 0;
   double sum = 0.0;
-  const int scans = static_cast<int>(20.0 * lidar.rate_hz);
+  const int scans = static_cast<int>(20.0 * rig.lidar.rate_hz);
   for (int i = 0; i < scans; ++i) {
-    const double t = i / lidar.rate_hz;
+    const double t = i / rig.lidar.rate_hz;
     const double phi = turn * t / course.path;
     const ed::Pose3 base{course.path * std::cos(phi), course.path * std::sin(phi), 0.0, 0.0, 0.0,
                          phi + turn * 0.5 * kPi};
-    const auto points = simulate_scan(caster, base.isometry() * mount.isometry(), lidar, rng);
+    const auto points = rig.scan(base);
     const auto e = tracker.process({t, &points, base, course.side, y_d});
     const double sign = course.side == ec::Side::Left ? 1.0 : -1.0;
     int across = 0;

@@ -36,9 +36,9 @@ void read_value(const Reader& r, const YAML::Node& n, const std::string& prefix,
 }
 
 // Unknown keys are errors; `nested`: the keys read elsewhere (sections, method).
-template <class S>
+template <class S, std::size_t N>
 void read_section(const Reader& r, const YAML::Node& node, const std::string& prefix, S& out,
-                  const std::vector<Key<S>>& keys, std::set<std::string> nested = {}) {
+                  const Key<S> (&keys)[N], std::set<std::string> nested = {}) {
   for (const Key<S>& k : keys) nested.insert(k.name);
   r.check_keys(node, prefix, nested);
   for (const Key<S>& k : keys)
@@ -56,136 +56,109 @@ using Validity = perception::ValidityConfig;
 using Filter = perception::StateFilterConfig;
 
 // The keys of each section, for the parser and for tracker_config_values().
-const std::vector<Key<Root>>& root_keys() {
-  static const std::vector<Key<Root>> keys{{"accumulate", &Root::accumulate},
-                                           {"roi_radius", &Root::roi_radius},
-                                           {"roi_extra_width", &Root::roi_extra_width},
-                                           {"clear_range", &Root::clear_range},
-                                           {"resolution_3d", &Root::resolution_3d},
-                                           {"columns_3d", &Root::columns_3d},
-                                           {"clear_angle_2d", &Root::clear_angle_2d},
-                                           {"clear_angle_3d", &Root::clear_angle_3d},
-                                           {"model_max_points", &Root::model_max_points},
-                                           {"model_max_points_3d", &Root::model_max_points_3d},
-                                           {"max_pose_jump", &Root::max_pose_jump},
-                                           {"line_threshold", &Root::line_threshold}};
-  return keys;
-}
+constexpr Key<Root> kRootKeys[] = {{"accumulate", &Root::accumulate},
+                                   {"roi_radius", &Root::roi_radius},
+                                   {"roi_extra_width", &Root::roi_extra_width},
+                                   {"clear_range", &Root::clear_range},
+                                   {"resolution_3d", &Root::resolution_3d},
+                                   {"columns_3d", &Root::columns_3d},
+                                   {"clear_angle_2d", &Root::clear_angle_2d},
+                                   {"clear_angle_3d", &Root::clear_angle_3d},
+                                   {"model_max_points", &Root::model_max_points},
+                                   {"model_max_points_3d", &Root::model_max_points_3d},
+                                   {"max_pose_jump", &Root::max_pose_jump},
+                                   {"line_threshold", &Root::line_threshold}};
 
-const std::vector<Key<Map>>& map_keys() {
-  static const std::vector<Key<Map>> keys{{"resolution", &Map::resolution},
-                                          {"max_range", &Map::max_range},
-                                          {"window", &Map::window},
-                                          {"forget_every", &Map::forget_every},
-                                          {"ray_cast", &Map::ray_cast},
-                                          {"prob_hit", &Map::prob_hit},
-                                          {"prob_miss", &Map::prob_miss},
-                                          {"occupancy_threshold", &Map::occupancy_threshold},
-                                          {"raw_points_per_voxel", &Map::raw_points_per_voxel},
-                                          {"ray_angle", &Map::ray_angle}};
-  return keys;
-}
+constexpr Key<Map> kMapKeys[] = {{"resolution", &Map::resolution},
+                                 {"max_range", &Map::max_range},
+                                 {"window", &Map::window},
+                                 {"forget_every", &Map::forget_every},
+                                 {"ray_cast", &Map::ray_cast},
+                                 {"prob_hit", &Map::prob_hit},
+                                 {"prob_miss", &Map::prob_miss},
+                                 {"occupancy_threshold", &Map::occupancy_threshold},
+                                 {"raw_points_per_voxel", &Map::raw_points_per_voxel},
+                                 {"ray_angle", &Map::ray_angle}};
 
-const std::vector<Key<Ground>>& ground_keys() {
-  static const std::vector<Key<Ground>> keys{{"distance", &Ground::distance},
-                                             {"iterations", &Ground::iterations},
-                                             {"max_slope_deg", &Ground::max_slope_deg},
-                                             {"voxel", &Ground::voxel},
-                                             {"max_points", &Ground::max_points},
-                                             {"band_min", &Ground::band_min},
-                                             {"band_max", &Ground::band_max}};
-  return keys;
-}
+constexpr Key<Ground> kGroundKeys[] = {{"distance", &Ground::distance},
+                                       {"iterations", &Ground::iterations},
+                                       {"max_slope_deg", &Ground::max_slope_deg},
+                                       {"voxel", &Ground::voxel},
+                                       {"max_points", &Ground::max_points},
+                                       {"band_min", &Ground::band_min},
+                                       {"band_max", &Ground::band_max}};
 
-const std::vector<Key<Cluster>>& cluster_keys() {
-  static const std::vector<Key<Cluster>> keys{{"tolerance", &Cluster::tolerance},
-                                              {"cell", &Cluster::cell},
-                                              {"kd_tree", &Cluster::kd_tree},
-                                              {"min_points", &Cluster::min_points},
-                                              {"max_points", &Cluster::max_points},
-                                              {"post_min_support", &Cluster::post_min_support},
-                                              {"post_max_extent", &Cluster::post_max_extent}};
-  return keys;
-}
+constexpr Key<Cluster> kClusterKeys[] = {{"tolerance", &Cluster::tolerance},
+                                         {"cell", &Cluster::cell},
+                                         {"kd_tree", &Cluster::kd_tree},
+                                         {"min_points", &Cluster::min_points},
+                                         {"max_points", &Cluster::max_points},
+                                         {"post_min_support", &Cluster::post_min_support},
+                                         {"post_max_extent", &Cluster::post_max_extent}};
 
-const std::vector<Key<Model>>& model_keys() {
-  static const std::vector<Key<Model>> keys{
-      {"trunk_max_extent", &Model::trunk_max_extent},
-      {"segment_max_thickness_ratio", &Model::segment_max_thickness_ratio},
-      {"radius_min", &Model::radius_min},
-      {"canopy_radius_max", &Model::canopy_radius_max},
-      {"radius_max", &Model::radius_max},
-      {"circle_threshold", &Model::circle_threshold},
-      {"canopy_robust_iterations", &Model::canopy_robust_iterations},
-      {"canopy_robust_max_radius", &Model::canopy_robust_max_radius},
-      {"line_threshold", &Model::line_threshold},
-      {"segment_sample", &Model::segment_sample},
-      {"split_max_segments", &Model::split_max_segments},
-      {"split_min_length", &Model::split_min_length},
-      {"split_max_gap", &Model::split_max_gap},
-      {"split_min_explained", &Model::split_min_explained}};
-  return keys;
-}
+constexpr Key<Model> kModelKeys[] = {
+    {"trunk_max_extent", &Model::trunk_max_extent},
+    {"segment_max_thickness_ratio", &Model::segment_max_thickness_ratio},
+    {"radius_min", &Model::radius_min},
+    {"canopy_radius_max", &Model::canopy_radius_max},
+    {"radius_max", &Model::radius_max},
+    {"circle_threshold", &Model::circle_threshold},
+    {"canopy_robust_iterations", &Model::canopy_robust_iterations},
+    {"canopy_robust_max_radius", &Model::canopy_robust_max_radius},
+    {"line_threshold", &Model::line_threshold},
+    {"segment_sample", &Model::segment_sample},
+    {"split_max_segments", &Model::split_max_segments},
+    {"split_min_length", &Model::split_min_length},
+    {"split_max_gap", &Model::split_max_gap},
+    {"split_min_explained", &Model::split_min_explained}};
 
-const std::vector<Key<Selection>>& selection_keys() {
-  static const std::vector<Key<Selection>> keys{
-      {"seed_length", &Selection::seed_length},
-      {"merge_distance", &Selection::merge_distance},
-      {"segment_max_angle", &Selection::segment_max_angle},
-      {"chain_step", &Selection::chain_step},
-      {"chain_tolerance", &Selection::chain_tolerance},
-      {"chain_tolerance_per_m", &Selection::chain_tolerance_per_m},
-      {"chain_min_radius", &Selection::chain_min_radius},
-      {"chain_bend_from_mean", &Selection::chain_bend_from_mean},
-      {"stretch_follows_bend", &Selection::stretch_follows_bend},
-      {"chain_direction_from_previous", &Selection::chain_direction_from_previous},
-      {"lateral_margin", &Selection::lateral_margin},
-      {"ahead", &Selection::ahead},
-      {"behind", &Selection::behind},
-      {"gate", &Selection::gate},
-      {"gate_growth", &Selection::gate_growth},
-      {"row_gap", &Selection::row_gap},
-      {"turn_connect", &Selection::turn_connect},
-      {"max_turns", &Selection::max_turns}};
-  return keys;
-}
+constexpr Key<Selection> kSelectionKeys[] = {
+    {"seed_length", &Selection::seed_length},
+    {"merge_distance", &Selection::merge_distance},
+    {"segment_max_angle", &Selection::segment_max_angle},
+    {"chain_step", &Selection::chain_step},
+    {"chain_tolerance", &Selection::chain_tolerance},
+    {"chain_tolerance_per_m", &Selection::chain_tolerance_per_m},
+    {"chain_min_radius", &Selection::chain_min_radius},
+    {"chain_bend_from_mean", &Selection::chain_bend_from_mean},
+    {"stretch_follows_bend", &Selection::stretch_follows_bend},
+    {"chain_direction_from_previous", &Selection::chain_direction_from_previous},
+    {"lateral_margin", &Selection::lateral_margin},
+    {"ahead", &Selection::ahead},
+    {"behind", &Selection::behind},
+    {"gate", &Selection::gate},
+    {"gate_growth", &Selection::gate_growth},
+    {"row_gap", &Selection::row_gap},
+    {"turn_connect", &Selection::turn_connect},
+    {"max_turns", &Selection::max_turns}};
 
-const std::vector<Key<Fit>>& fit_keys() {
-  static const std::vector<Key<Fit>> keys{
-      {"min_bandwidth", &Fit::min_bandwidth}, {"max_bandwidth", &Fit::max_bandwidth},
-      {"outlier_k", &Fit::outlier_k},         {"outlier_min", &Fit::outlier_min},
-      {"robust_fit", &Fit::robust_fit},       {"noise_sigma", &Fit::noise_sigma},
-      {"smoothing", &Fit::smoothing},         {"knot_spacing", &Fit::knot_spacing},
-      {"sample_step", &Fit::sample_step},     {"max_gap", &Fit::max_gap},
-      {"extrapolate", &Fit::extrapolate},     {"min_points", &Fit::min_points}};
-  return keys;
-}
+constexpr Key<Fit> kFitKeys[] = {
+    {"min_bandwidth", &Fit::min_bandwidth}, {"max_bandwidth", &Fit::max_bandwidth},
+    {"outlier_k", &Fit::outlier_k},         {"outlier_min", &Fit::outlier_min},
+    {"robust_fit", &Fit::robust_fit},       {"noise_sigma", &Fit::noise_sigma},
+    {"smoothing", &Fit::smoothing},         {"knot_spacing", &Fit::knot_spacing},
+    {"sample_step", &Fit::sample_step},     {"max_gap", &Fit::max_gap},
+    {"extrapolate", &Fit::extrapolate},     {"min_points", &Fit::min_points}};
 
-const std::vector<Key<Validity>>& validity_keys() {
-  static const std::vector<Key<Validity>> keys{
-      {"consensus_threshold", &Validity::consensus_threshold},
-      {"consensus_threshold_growth", &Validity::consensus_threshold_growth},
-      {"consensus_length", &Validity::consensus_length},
-      {"max_curvature", &Validity::max_curvature},
-      {"consensus_prior_gate", &Validity::consensus_prior_gate},
-      {"consensus_prior_angle", &Validity::consensus_prior_angle},
-      {"consensus_max_curvature", &Validity::consensus_max_curvature},
-      {"outlier_min", &Validity::outlier_min},
-      {"min_points", &Validity::min_points},
-      {"front_margin", &Validity::front_margin},
-      {"end_step_tolerance", &Validity::end_step_tolerance},
-      {"back_margin", &Validity::back_margin},
-      {"max_rms", &Validity::max_rms}};
-  return keys;
-}
+constexpr Key<Validity> kValidityKeys[] = {
+    {"consensus_threshold", &Validity::consensus_threshold},
+    {"consensus_threshold_growth", &Validity::consensus_threshold_growth},
+    {"consensus_length", &Validity::consensus_length},
+    {"max_curvature", &Validity::max_curvature},
+    {"consensus_prior_gate", &Validity::consensus_prior_gate},
+    {"consensus_prior_angle", &Validity::consensus_prior_angle},
+    {"consensus_max_curvature", &Validity::consensus_max_curvature},
+    {"outlier_min", &Validity::outlier_min},
+    {"min_points", &Validity::min_points},
+    {"front_margin", &Validity::front_margin},
+    {"end_step_tolerance", &Validity::end_step_tolerance},
+    {"back_margin", &Validity::back_margin},
+    {"max_rms", &Validity::max_rms}};
 
-const std::vector<Key<Filter>>& filter_keys() {
-  static const std::vector<Key<Filter>> keys{{"length", &Filter::length},
-                                             {"time", &Filter::time},
-                                             {"max_jump", &Filter::max_jump},
-                                             {"max_turn", &Filter::max_turn}};
-  return keys;
-}
+constexpr Key<Filter> kFilterKeys[] = {{"length", &Filter::length},
+                                       {"time", &Filter::time},
+                                       {"max_jump", &Filter::max_jump},
+                                       {"max_turn", &Filter::max_turn}};
 
 }  // namespace
 
@@ -202,7 +175,7 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
   perception::TrackerConfig c;
   if (root.IsNull()) return c;
   read_section(
-      r, root, "", c, root_keys(),
+      r, root, "", c, kRootKeys,
       {"method", "map", "ground", "cluster", "model", "selection", "fit", "validity", "filter"});
   if (root["method"]) {
     try {
@@ -220,7 +193,7 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
   require(r, root, "model_max_points", c.model_max_points >= 10, "must be >= 10");
   require(r, root, "model_max_points_3d", c.model_max_points_3d >= 10, "must be >= 10");
   if (const YAML::Node m = root["map"]) {
-    read_section(r, m, "map", c.map, map_keys());
+    read_section(r, m, "map", c.map, kMapKeys);
     require(r, m, "map.ray_angle", c.map.ray_angle >= 0.0 && c.map.ray_angle <= 0.2,
             "must be in [0, 0.2] rad");
     require(r, m, "map.resolution", c.map.resolution >= 0.01 && c.map.resolution <= 1.0,
@@ -231,13 +204,13 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
             "must be in (0, 0.5)");
   }
   if (const YAML::Node g = root["ground"]) {
-    read_section(r, g, "ground", c.ground, ground_keys());
+    read_section(r, g, "ground", c.ground, kGroundKeys);
     require(r, g, "ground.max_points", c.ground.max_points >= 0, "must be >= 0 (0: all)");
     require(r, g, "ground.band_max", c.ground.band_max > c.ground.band_min,
             "must be above band_min");
   }
   if (const YAML::Node k = root["cluster"]) {
-    read_section(r, k, "cluster", c.cluster, cluster_keys());
+    read_section(r, k, "cluster", c.cluster, kClusterKeys);
     require(r, k, "cluster.post_min_support", c.cluster.post_min_support >= 0,
             "must be >= 0 (0: never)");
     require(r, k, "cluster.tolerance", c.cluster.tolerance > 0.0, "must be > 0");
@@ -245,7 +218,7 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
             "must be in [0, cluster.tolerance) m");
   }
   if (const YAML::Node m = root["model"]) {
-    read_section(r, m, "model", c.model, model_keys());
+    read_section(r, m, "model", c.model, kModelKeys);
     require(r, m, "model.canopy_robust_iterations", c.model.canopy_robust_iterations >= 0,
             "must be >= 0 (0: plain Kasa)");
     require(r, m, "model.canopy_robust_max_radius", c.model.canopy_robust_max_radius > 0.0,
@@ -260,19 +233,19 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
             "must be in (0, 1]");
   }
   if (const YAML::Node s = root["selection"]) {
-    read_section(r, s, "selection", c.selection, selection_keys());
+    read_section(r, s, "selection", c.selection, kSelectionKeys);
     require(r, s, "selection.turn_connect", c.selection.turn_connect >= 0.0, "must be >= 0");
     require(r, s, "selection.max_turns", c.selection.max_turns >= 0, "must be >= 0 (0: never)");
     require(r, s, "selection.chain_min_radius", c.selection.chain_min_radius >= 0.0,
             "must be >= 0 (0: no bend allowance)");
   }
   if (const YAML::Node f = root["fit"]) {
-    read_section(r, f, "fit", c.fit, fit_keys());
+    read_section(r, f, "fit", c.fit, kFitKeys);
     require(r, f, "fit.noise_sigma", c.fit.noise_sigma > 0.0, "must be > 0");
     require(r, f, "fit.sample_step", c.fit.sample_step > 0.0, "must be > 0");
   }
   if (const YAML::Node v = root["validity"]) {
-    read_section(r, v, "validity", c.validity, validity_keys());
+    read_section(r, v, "validity", c.validity, kValidityKeys);
     require(r, v, "validity.end_step_tolerance",
             c.validity.end_step_tolerance >= 0.0 && c.validity.end_step_tolerance < 0.5,
             "must be in [0, 0.5) (0: off; from 0.5 on every step is on the rhythm)");
@@ -292,7 +265,7 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
             "must be >= 0 (0: 1 / selection.chain_min_radius)");
   }
   if (const YAML::Node f = root["filter"]) {
-    read_section(r, f, "filter", c.filter, filter_keys());
+    read_section(r, f, "filter", c.filter, kFilterKeys);
     require(r, f, "filter.length", c.filter.length >= 0.0 && c.filter.length <= 10.0,
             "must be in [0, 10] m (0: off; longer: the state stops following the scans)");
     require(r, f, "filter.time", c.filter.time > 0.0 && c.filter.time <= 10.0, "must be in (0, 10] s");
@@ -314,15 +287,15 @@ std::vector<std::pair<std::string, double>> tracker_config_values(
           k.member);
     }
   };
-  add("", c, root_keys());
-  add("map.", c.map, map_keys());
-  add("ground.", c.ground, ground_keys());
-  add("cluster.", c.cluster, cluster_keys());
-  add("model.", c.model, model_keys());
-  add("selection.", c.selection, selection_keys());
-  add("fit.", c.fit, fit_keys());
-  add("validity.", c.validity, validity_keys());
-  add("filter.", c.filter, filter_keys());
+  add("", c, kRootKeys);
+  add("map.", c.map, kMapKeys);
+  add("ground.", c.ground, kGroundKeys);
+  add("cluster.", c.cluster, kClusterKeys);
+  add("model.", c.model, kModelKeys);
+  add("selection.", c.selection, kSelectionKeys);
+  add("fit.", c.fit, kFitKeys);
+  add("validity.", c.validity, kValidityKeys);
+  add("filter.", c.filter, kFilterKeys);
   return out;
 }
 
