@@ -1,6 +1,6 @@
 # edgetrack perception configuration for indoor structures (boxes, walls,
 # shelf legs: the paper's indoor course), scan2edge/follow --config. It is
-# config/perception.yaml (the defaults) with ten changes, all for what tree
+# config/perception.yaml (the defaults) with eleven changes, all for what tree
 # rows do not have (docs/perception.md, "Indoor profile"); perception::
 # indoor_profile() is the same, and bench and `follow --world indoor` use it
 # when no --config is given:
@@ -23,6 +23,9 @@
 #  - selection.chain_direction_from_previous false and filter.length 0:
 #    corners and side switches change the perceived structure for real;
 #    with either row setting the course stopped at an obstacle (19.9 m);
+#  - selection.chain_prior_tolerance 0: a chain does not reach back along
+#    the previous Γ, which bends round the corners passed (with the rows'
+#    0.2 m the course stopped at an obstacle, 20.2 m);
 #  - fit.robust_fit false: at a wall's 90-degree corner Tukey weights
 #    drop the corner's own points and the curve cuts it by 1.25 m, not 0.48
 #    (false is the edge fit up to session 7).
@@ -39,6 +42,7 @@ selection:
   chain_bend_from_mean: false  # the chain's bend allowance from the end point
   stretch_follows_bend: false  # the side ends at the heading line (shelf legs are trunk candidates)
   chain_direction_from_previous: false  # short chains step along the robot's heading
+  chain_prior_tolerance: 0.0  # no reaching back along the previous edge
 filter:
   length: 0.0            # no state filter
 fit:

@@ -76,6 +76,7 @@ selection:
   chain_bend_from_mean: true  # ((lever+step)^2 - lever^2)/(2R), lever = end point past the last points' mean (false: step^2/(2R))
   stretch_follows_bend: true  # the side ends at the heading line bent as a row of R = 2 x chain_min_radius (a row seen from inside its curve); false: at the line
   chain_direction_from_previous: true  # a short chain steps along the previous edge, not the robot's heading
+  chain_prior_tolerance: 0.2  # m: while tracking, a chain end with no next candidate off its line takes one this near the previous edge (0: never)
 fit:
   noise_sigma: 0.03      # m, scatter of edge points across the edge: sets the stiffness
   smoothing: -1.0        # < 0: from noise_sigma (docs/edge_fit.md)

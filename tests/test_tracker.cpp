@@ -315,6 +315,7 @@ struct CircleCourse {
   double followed = 20.0;
   std::vector<double> rows{20.0};
   ec::Side side = ec::Side::Left;
+  int every = 1;  // every n-th trunk stands (2: every other one is missing)
 };
 
 struct CircleRun {
@@ -329,7 +330,7 @@ CircleRun run_circle(const CircleCourse& course, const ep::TrackerConfig& config
   ed::World world;
   for (double radius : course.rows) {
     const int n = static_cast<int>(std::lround(2.0 * kPi * radius / 2.5));
-    for (int k = 0; k < n; ++k) {
+    for (int k = 0; k < n; k += course.every) {
       const double a = 2.0 * kPi * k / n;
       add_trunk(world, radius * std::cos(a), radius * std::sin(a), 0.08);
     }
@@ -409,6 +410,25 @@ TEST(EdgeTracker, TheFarRowAcrossTheHeadingLineNeverJoinsTheEdge) {
   EXPECT_LE(e.max_off_row, 0.15);
   EXPECT_GE(e.valid_fraction, alone.valid_fraction - 0.01);
   EXPECT_LE(e.rms_y, alone.rms_y + 0.005);
+  EXPECT_LE(e.rms_y, 0.03);
+}
+
+// selection.chain_prior_tolerance: seen from the inside of an R 20 m row
+// whose every other tree is missing (trunks 5 m apart), a chain of the trunk
+// beside the robot and the next one ahead points more than row_gap off the
+// trunk behind, and two points are no estimate; the previous Γ holds that
+// trunk. Measured: valid on 1.6 % of the scans without, 85 % with (the
+// first 4 s are lost: acquiring has no previous Γ); y RMS 6.9 mm.
+TEST(EdgeTracker, ThePreviousEdgeCarriesTheChainBackRoundATightBend) {
+  CircleCourse sparse;
+  sparse.every = 2;
+  ep::TrackerConfig off;
+  off.selection.chain_prior_tolerance = 0.0;
+  EXPECT_LE(run_circle(sparse, off).valid_fraction, 0.2)
+      << "the chain reaches back without it: the case is gone";
+  const CircleRun e = run_circle(sparse, ep::TrackerConfig{});
+  EXPECT_GE(e.valid_fraction, 0.75);
+  EXPECT_LE(e.max_off_row, 0.15);
   EXPECT_LE(e.rms_y, 0.03);
 }
 

@@ -80,19 +80,19 @@ TEST(TrackerConfig, IndoorProfileKeepsPostsAndDropsTheRowOnlyGates) {
   const auto c = ea::load_tracker_config(std::string(EDGETRACK_SOURCE_DIR) + "/config/perception-indoor.yaml");
   // ...equals what bench and `follow --world indoor` use without a file...
   expect_same_values(c, edgetrack::perception::indoor_profile(), "config/perception-indoor.yaml");
-  // ...and differs from the defaults in the ten keys its header lists.
+  // ...and differs from the defaults in the eleven keys its header lists.
   const auto v = ea::tracker_config_values(c);
   const auto d = ea::tracker_config_values(edgetrack::perception::TrackerConfig{});
   std::set<std::string> changed;
   for (std::size_t i = 0; i < v.size() && i < d.size(); ++i) {
     if (v[i].second != d[i].second) changed.insert(v[i].first);
   }
-  EXPECT_EQ(changed,
-            (std::set<std::string>{
-                "cluster.post_min_support", "validity.consensus_threshold",
-                "validity.max_curvature", "map.ray_angle", "selection.behind",
-                "selection.chain_bend_from_mean", "selection.stretch_follows_bend",
-                "selection.chain_direction_from_previous", "filter.length", "fit.robust_fit"}));
+  EXPECT_EQ(changed, (std::set<std::string>{
+                         "cluster.post_min_support", "validity.consensus_threshold",
+                         "validity.max_curvature", "map.ray_angle", "selection.behind",
+                         "selection.chain_bend_from_mean", "selection.stretch_follows_bend",
+                         "selection.chain_direction_from_previous",
+                         "selection.chain_prior_tolerance", "filter.length", "fit.robust_fit"}));
   EXPECT_EQ(c.cluster.post_min_support, 8);
   EXPECT_DOUBLE_EQ(c.selection.behind, 6.0);
 }

@@ -123,6 +123,7 @@ constexpr Key<Selection> kSelectionKeys[] = {
     {"chain_bend_from_mean", &Selection::chain_bend_from_mean},
     {"stretch_follows_bend", &Selection::stretch_follows_bend},
     {"chain_direction_from_previous", &Selection::chain_direction_from_previous},
+    {"chain_prior_tolerance", &Selection::chain_prior_tolerance},
     {"lateral_margin", &Selection::lateral_margin},
     {"ahead", &Selection::ahead},
     {"behind", &Selection::behind},
@@ -238,6 +239,8 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
     require(r, s, "selection.max_turns", c.selection.max_turns >= 0, "must be >= 0 (0: never)");
     require(r, s, "selection.chain_min_radius", c.selection.chain_min_radius >= 0.0,
             "must be >= 0 (0: no bend allowance)");
+    require(r, s, "selection.chain_prior_tolerance", c.selection.chain_prior_tolerance >= 0.0,
+            "must be >= 0 m (0: never)");
   }
   if (const YAML::Node f = root["fit"]) {
     read_section(r, f, "fit", c.fit, kFitKeys);

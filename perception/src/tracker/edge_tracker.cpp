@@ -275,6 +275,7 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureMode
     Eigen::Vector2d p;  // odom
     double n = 1.0;     // merged candidates
     int segment = -1;   // the segment model it samples (-1: a trunk or post)
+    double prior = std::numeric_limits<double>::infinity();  // m off the previous Γ, beside it
   };
   // How much a segment lies across the structure: the less of its angle to
   // the robot's heading and, where the segment is near the previous Γ, to Γ
@@ -336,6 +337,12 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureMode
     }
   }
 
+  if (tracking && c.chain_prior_tolerance > 0.0) {
+    for (auto& k : all) {
+      const auto proj = last_curve_.project({k.p.x(), k.p.y(), 0.0});
+      if (proj.inside) k.prior = std::abs(proj.state.y);
+    }
+  }
   // Seed: the laterally nearest group of candidates near the robot (within
   // seed_length along it), no farther than |y_d| (or the last |y|) + margin:
   // the followed row, never the next one, which is row_gap or more further.
@@ -437,6 +444,24 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureMode
       // At most row_gap, wherever the step lands: the next row is farther.
       if (off > std::min(c.row_gap, c.chain_tolerance + c.chain_tolerance_per_m * along + bend)) continue;
       const double cost = along + 4.0 * off;
+      if (cost < best_cost) {
+        best_cost = cost;
+        best = &k;
+      }
+    }
+    // Behind the robot only: there the previous Γ went through trunks the
+    // robot has passed and seen for many scans; ahead it may be a few
+    // scans old or extrapolated (arc-3d with forward steps too: 8.72 ->
+    // 8.90 cm, a wrong trunk taken at the row's start). And only from an
+    // end on the previous Γ itself: past a row's end a weed beside it,
+    // seeded, would chain back to the row's trunks and keep the estimate
+    // valid (test Follow.ARowsLastTrunkEndsTheEstimate).
+    if (best || forward || !(end_pt->prior <= c.chain_prior_tolerance)) return best;
+    for (const auto& k : all) {
+      const double along = (k.r - end_pt->r).dot(dir);
+      const bool on_previous = k.prior <= c.chain_prior_tolerance;
+      if (!on_previous || along <= beyond || along > c.chain_step || taken(&k)) continue;
+      const double cost = along + 4.0 * k.prior;
       if (cost < best_cost) {
         best_cost = cost;
         best = &k;

@@ -64,6 +64,17 @@ struct SelectionConfig {
   // lost it (closed loop, rows-arc seed 1, skid). No effect on scan2edge's
   // suite (the robot drives along the row there).
   bool chain_direction_from_previous = true;
+  // m. While tracking, a chain growing backwards that finds no next
+  // candidate off its straight prediction takes one within this distance
+  // of the previous Γ: that curve holds the row's bend, which two points'
+  // chord cannot. At an S-curve's apex a chain of the trunk beside the
+  // robot and one ahead pointed 1.26 m off the trunk behind, past the
+  // row_gap cap, and the scan had too few points (held-out rows-scurve
+  // seed 5: valid 84 -> 100 %). Only from a chain end that lies this near
+  // the previous Γ itself (a weed seeded past a row's end must not reach
+  // back to the row), and not ahead, where the previous Γ may be young or
+  // extrapolated. 0: never (the indoor profile: walls turn corners).
+  double chain_prior_tolerance = 0.2;
 };
 
 struct ValidityConfig {
@@ -209,6 +220,8 @@ struct TrackerConfig {
 // chains step along the robot's heading and the state is not filtered: with
 // either row setting the course stopped at an obstacle (19.9 m of 25.3),
 // corners and side switches change the perceived structure legitimately.
+// Nor does a chain reach back along the previous Γ (chain_prior_tolerance):
+// that Γ bends round the corners passed (the course stopped at 20.2 m).
 // The edge fit's robust_fit is off: at a 90-degree corner its Tukey weights
 // drop the corner's own points (the cut grows from 0.48 to 1.25 m, test
 // DenseWallWithCorner).
@@ -224,6 +237,7 @@ inline TrackerConfig indoor_profile(TrackerConfig base = {}) {
   base.selection.chain_bend_from_mean = false;
   base.selection.stretch_follows_bend = false;  // shelf legs are trunk candidates
   base.selection.chain_direction_from_previous = false;
+  base.selection.chain_prior_tolerance = 0.0;
   base.filter.length = 0.0;
   base.fit.robust_fit = false;  // a wall's corner points keep their pull
   return base;
