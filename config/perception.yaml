@@ -95,6 +95,7 @@ validity:
   front_margin: 0.6      # m past the last edge point: then invalid (row end)
   end_step_tolerance: 0.3  # of a median step: where the points keep a rhythm, a longer last step off it (a weed past the end) does not extend the row; 0: off
   back_margin: 4.0       # m before the first one
+  back_margin_span: 0.6  # ...and at most this fraction of the edge points' span (no long extrapolation from a few points); <= 0: off
   max_rms: 0.25          # m
   outlier_min: 0.12      # m
   consensus_threshold: 0.06  # m beside the robot; 0 disables the quadratic consensus gate

@@ -306,6 +306,42 @@ TEST(EdgeTracker, AnObjectAStepAndAHalfPastTheLastTrunkDoesNotExtendTheRow) {
   EXPECT_GE(e.valid_fraction, 0.98);
 }
 
+// validity.back_margin_span: the robot drives up to 2.5 m before the first
+// trunk of what it sees on the left. Three trunks over 3 m are not
+// extrapolated back that far (1.8 m at most); a row of trunks every 2.5 m
+// is (back_margin, 4 m: a robot nearing a row's start). Trunks 0.4 m thick:
+// a thin one seen from one side fills fewer map columns than a cluster
+// needs (docs/perception.md, "Session 11").
+TEST(EdgeTracker, AFewTrunksAheadAreNotExtrapolatedBackToTheRobot) {
+  auto valid_at_the_end = [](const std::vector<double>& trunks, const ep::TrackerConfig& config) {
+    ed::World world;
+    for (double x : trunks) add_trunk(world, x, 1.5, 0.2);
+    ScannerRig rig(world);
+    ep::EdgeTracker tracker(config, rig.mount, false);
+    ep::EdgeEstimate e;
+    // Driving up at 1 m/s: one viewpoint fills too few map columns of a trunk.
+    for (int i = 0; i <= 5 * static_cast<int>(rig.lidar.rate_hz); ++i) {
+      const double t = i / rig.lidar.rate_hz;
+      const ed::Pose3 base{trunks.front() - 7.5 + t, 0.0, 0.0, 0.0, 0.0, 0.0};
+      const auto points = rig.scan(base);
+      e = tracker.process({t, &points, base, ec::Side::Left, -1.5});
+    }
+    return e;  // 2.5 m before the first trunk
+  };
+  const std::vector<double> few{10.0, 11.5, 13.0};
+  std::vector<double> row;
+  for (double x = 10.0; x <= 30.0; x += 2.5) row.push_back(x);
+  ep::TrackerConfig off;
+  off.validity.back_margin_span = 0.0;
+  EXPECT_TRUE(valid_at_the_end(few, off).valid) << "without the limit the case is gone";
+  const ep::EdgeEstimate e = valid_at_the_end(few, ep::TrackerConfig{});
+  EXPECT_FALSE(e.valid);
+  EXPECT_EQ(e.status, "structure not reached yet");
+  const ep::EdgeEstimate r = valid_at_the_end(row, ep::TrackerConfig{});
+  EXPECT_TRUE(r.valid) << r.status;
+  EXPECT_NEAR(r.state.y, -1.5, 0.03);
+}
+
 // Rows of trunks about 2.5 m apart on circles round the origin; the robot
 // drives the circle of radius `path` at 1 m/s for 20 m with exact odometry,
 // clockwise or not, following the row of radius `followed` on `side`.

@@ -154,6 +154,7 @@ constexpr Key<Validity> kValidityKeys[] = {
     {"front_margin", &Validity::front_margin},
     {"end_step_tolerance", &Validity::end_step_tolerance},
     {"back_margin", &Validity::back_margin},
+    {"back_margin_span", &Validity::back_margin_span},
     {"max_rms", &Validity::max_rms}};
 
 constexpr Key<Filter> kFilterKeys[] = {{"length", &Filter::length},

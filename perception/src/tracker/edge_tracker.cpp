@@ -80,6 +80,13 @@ bool finite(const data::Pose3& p) {
          std::isfinite(p.pitch) && std::isfinite(p.yaw);
 }
 
+// m the reference point may lie before the first edge point, the points
+// spanning `span` m along the curve.
+double back_limit(const ValidityConfig& v, double span) {
+  return v.back_margin_span > 0.0 ? std::min(v.back_margin, v.back_margin_span * span)
+                                  : v.back_margin;
+}
+
 // Robot-frame coordinates (x forward, y left) of an odom point.
 Eigen::Vector2d to_robot(const Eigen::Vector2d& p, const data::Pose2& robot) {
   const double c = std::cos(robot.yaw), s = std::sin(robot.yaw);
@@ -792,7 +799,7 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
     out.status = note + "implausible curvature at the robot";
   } else if (!(s <= s_last + config_.validity.front_margin)) {
     out.status = note + "past the end of the structure";
-  } else if (!(s >= s_first - config_.validity.back_margin)) {
+  } else if (!(s >= s_first - back_limit(config_.validity, along.back() - s_first))) {
     out.status = note + "structure not reached yet";
   } else {
     out.valid = true;
