@@ -64,6 +64,7 @@ selection:
   gate: 0.5              # m around the previous edge (gaps of missing trees)
   gate_growth: 0.1       # m per m past its end
   row_gap: 1.0           # m between the near row and the next
+  seed_fallback_groups: 2  # a nearer seed group with too few points for an edge (a chair before the wall) is skipped, up to this many (0: never)
   merge_distance: 0.3    # m: closer candidates are one structure
   segment_max_angle: 0.7 # rad: segments more across the structure are dropped...
   turn_connect: 0.5      # m: ...unless they start this close to the followed segment's end and lead away (corners)

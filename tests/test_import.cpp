@@ -18,6 +18,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "edgetrack/data/dataset.hpp"
 #include "edgetrack/import/importer.hpp"
@@ -718,6 +720,74 @@ TEST(ImportCli, DoneWhenImportThenScan2edge) {
                " --scan-topic /nope --out " + (dir / "x").string()),
             0);
   EXPECT_EQ(sh(bin + " import --help"), 0);
+}
+
+namespace {
+struct ValidRows {
+  std::size_t rows = 0;
+  std::vector<double> y, theta;  // of the valid ones
+};
+
+// import SRC with ARGS, then scan2edge with the defaults; the CSV's valid rows.
+ValidRows import_and_track(const fs::path& src, const std::string& args, const fs::path& dir) {
+  const std::string bin = EDGETRACK_BIN;
+  ValidRows out;
+  if (sh(bin + " import " + src.string() + " " + args + " --out " + (dir / "d").string()) != 0 ||
+      sh(bin + " scan2edge " + (dir / "d").string() + " --out " + (dir / "e.csv").string()) != 0) {
+    ADD_FAILURE() << "import or scan2edge failed on " << src;
+    return out;
+  }
+  std::ifstream in(dir / "e.csv");
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    ++out.rows;
+    std::stringstream ss(line);
+    std::string f[5];
+    for (auto& x : f) std::getline(ss, x, ',');
+    if (f[1] != "1") continue;
+    out.y.push_back(std::stod(f[3]));
+    out.theta.push_back(std::stod(f[4]));
+  }
+  return out;
+}
+}  // namespace
+
+// The static robot of scans_demo.bag sees a wall 2.85 m to its right (2.81 m
+// to the rear scanner's left) with furniture 0.9-1.3 m away in between. The
+// furniture was the seed and hid the wall: 116 of 331 front scans valid, 143
+// of 330 rear (docs/real_data.md). Now the wall is the edge on nearly every
+// scan, and no valid edge puts the robot on the wrong side of its structure
+// (the JSON scans' fifth was valid at y = +4.33 m on the left).
+TEST(ImportCli, RealWallsBehindFurnitureAreFollowedOnTheirSide) {
+  const fs::path dir = temp_dir("walls");
+  const fs::path bag = kReal / "ros-bags/scans_demo.bag";
+  struct Case {
+    const char* name;
+    fs::path src;
+    std::string args;
+    double wall;  // m, the raw line fit's y (0: no single wall)
+  };
+  const Case cases[] = {
+      {"front", bag, "--scan-topic /front_scan --side right --y-d 2.8", 2.846},
+      {"rear", bag, "--scan-topic /rear_scan --side left --y-d -2.7", -2.81},
+      {"json", kReal / "laser-line-extraction", "--side left --y-d -1.5 --min-range 0.15", 0.0},
+  };
+  for (const Case& c : cases) {
+    fs::create_directories(dir / c.name);
+    const ValidRows r = import_and_track(c.src, c.args, dir / c.name);
+    ASSERT_GT(r.rows, 0u) << c.name;
+    const double side = c.args.find("right") != std::string::npos ? 1.0 : -1.0;
+    std::size_t on_wall = 0;
+    for (std::size_t i = 0; i < r.y.size(); ++i) {
+      EXPECT_GT(side * r.y[i], 0.0) << c.name << " valid row " << i;
+      EXPECT_LT(std::abs(r.theta[i]), 0.5 * M_PI) << c.name << " valid row " << i;
+      on_wall += std::abs(r.y[i] - c.wall) < 0.15;
+    }
+    if (c.wall == 0.0) continue;
+    EXPECT_GE(r.y.size(), 0.9 * static_cast<double>(r.rows)) << c.name;
+    EXPECT_GE(on_wall, r.y.size() - 5) << c.name;
+  }
 }
 
 // `edgetrack regress` end to end on the foreign dataset: a golden moved by

@@ -292,6 +292,38 @@ TEST(StructureEnd, CutsOnlyALastStepBetweenOneAndTwoTreeSteps) {
   EXPECT_DOUBLE_EQ(structure_end({1.0, 1.0, 1.0, 1.0, 5.0}, 0.3), 5.0);
 }
 
+// Γ at the robot: runs with the travel, on the followed side, no sharper
+// than a row; the first failure named.
+TEST(ImplausibleEdge, BackwardsWrongSideOrTooSharpAreNamed) {
+  using ep::detail::implausible_edge;
+  auto at = [](double y, double theta, double c) {
+    ec::FrenetState s;
+    s.y = y;
+    s.theta = theta;
+    s.curvature = c;
+    return s;
+  };
+  const auto L = ec::Side::Left, R = ec::Side::Right;
+  EXPECT_EQ(implausible_edge(at(-1.5, 0.1, 0.01), L, 0.1), nullptr);
+  EXPECT_EQ(implausible_edge(at(1.5, -0.1, -0.01), R, 0.1), nullptr);
+  EXPECT_EQ(implausible_edge(at(1.5, 1.5, 0.0), R, 0.1), nullptr);  // 86°: steep, still forward
+  EXPECT_STREQ(implausible_edge(at(-0.1, ec::deg2rad(175.0), 0.0), L, 0.1),
+               "edge runs against the travel direction");
+  EXPECT_STREQ(implausible_edge(at(-0.1, ec::deg2rad(-91.0), 0.0), L, 0.1),
+               "edge runs against the travel direction");
+  EXPECT_STREQ(implausible_edge(at(4.33, -0.79, 0.0), L, 0.1),
+               "edge on the wrong side of the robot");
+  EXPECT_STREQ(implausible_edge(at(-1.0, 0.0, 0.0), R, 0.1), "edge on the wrong side of the robot");
+  EXPECT_STREQ(implausible_edge(at(0.0, 0.0, 0.0), R, 0.1),
+               "edge on the wrong side of the robot");  // on Γ
+  EXPECT_STREQ(implausible_edge(at(-1.5, 0.0, 0.17), L, 0.1), "implausible curvature at the robot");
+  EXPECT_EQ(implausible_edge(at(-1.5, 0.0, 0.17), L, 0.0), nullptr);  // no limit
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(implausible_edge(at(nan, 0.0, 0.0), L, 0.0), nullptr);
+  EXPECT_NE(implausible_edge(at(-1.5, nan, 0.0), L, 0.0), nullptr);
+  EXPECT_NE(implausible_edge(at(-1.5, 0.0, nan), L, 0.1), nullptr);
+}
+
 // validity.end_step_tolerance: where the points keep the row's rhythm, a
 // last step between one and two spacings, off both, does not extend the
 // structure. Measured: valid 4.2 m past the last trunk without the rule,
@@ -778,6 +810,50 @@ TEST(EdgeTrackerStructures, SideSwitchReacquiresTheStructureOnTheNewSide) {
     EXPECT_NEAR(e.state.theta, 0.0, ec::deg2rad(1.0)) << "x " << x;
   }
   EXPECT_EQ(late, 0);
+}
+
+// A wall that crosses the robot's heading line 1.5 m ahead, at 34° (a room's
+// far wall seen past a corner): only its part on the left is a candidate,
+// and the line through it, extended back, has the robot on its left. Γ lies
+// on the followed side by definition, so the scan is invalid with its reason.
+// Without the check: valid, y = +0.85 m for a structure on the left (as
+// laser-line JSON scan 5 was at y = +4.3 m, docs/real_data.md).
+TEST(EdgeTrackerStructures, AnEdgeThatPutsTheRobotOnTheWrongSideIsInvalid) {
+  Scene scene;
+  const Eigen::Vector2d at(1.5, 0.0), dir(std::cos(0.6), std::sin(0.6));
+  scene.faces = {{at - 4.0 * dir, at + 6.0 * dir}};
+  ep::EdgeTracker t({}, ed::Pose3{}, false);
+  ep::EdgeEstimate e;
+  for (int i = 0; i < 10; ++i)
+    e = feed(t, scene, {{0.0, 0.0, 0.0}, ec::Side::Left, -1.5}, 0.04 * i);
+  ASSERT_TRUE(e.has_curve) << e.status;        // an edge was fitted through the wall's left part...
+  EXPECT_FALSE(e.valid) << "y " << e.state.y;  // ...and refused
+  EXPECT_NE(e.status.find("wrong side"), std::string::npos) << e.status;
+}
+
+// A chair 1 m to the right, a wall 2.85 m to the right behind it (the static
+// scans_demo.bag robot): the chair is the laterally nearest seed, its chain
+// holds one point, and the wall, 1.85 m further (past row_gap), was never
+// tried: "no structure found" on most real scans. With the fallback the
+// next seed group, the wall, gives the edge.
+TEST(EdgeTracker, AChairBeforeTheWallDoesNotHideTheWall) {
+  Scene scene;
+  scene.faces = {{{-3.0, -2.85}, {8.0, -2.85}}};
+  scene.trunks = {{{0.6, -1.0}, 0.2}};
+  ep::TrackerConfig nearest_only;
+  nearest_only.selection.seed_fallback_groups = 0;
+  ep::EdgeTracker with({}, ed::Pose3{}, false), without(nearest_only, ed::Pose3{}, false);
+  ep::EdgeEstimate a, b;
+  for (int i = 0; i < 10; ++i) {
+    const Step still{{0.0, 0.0, 0.0}, ec::Side::Right, 2.8};
+    a = feed(with, scene, still, 0.04 * i);
+    b = feed(without, scene, still, 0.04 * i);
+  }
+  ASSERT_TRUE(a.valid) << a.status;
+  EXPECT_NEAR(a.state.y, 2.85, 0.03);
+  EXPECT_NEAR(a.state.theta, 0.0, ec::deg2rad(1.0));
+  EXPECT_FALSE(b.valid);
+  EXPECT_NE(b.status.find("no structure"), std::string::npos) << b.status;
 }
 
 // Posts on a 6 m radius (c = 0.17 1/m), much tighter than any tree row: the

@@ -130,6 +130,7 @@ constexpr Key<Selection> kSelectionKeys[] = {
     {"gate", &Selection::gate},
     {"gate_growth", &Selection::gate_growth},
     {"row_gap", &Selection::row_gap},
+    {"seed_fallback_groups", &Selection::seed_fallback_groups},
     {"turn_connect", &Selection::turn_connect},
     {"max_turns", &Selection::max_turns}};
 
@@ -238,6 +239,8 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
     read_section(r, s, "selection", c.selection, kSelectionKeys);
     require(r, s, "selection.turn_connect", c.selection.turn_connect >= 0.0, "must be >= 0");
     require(r, s, "selection.max_turns", c.selection.max_turns >= 0, "must be >= 0 (0: never)");
+    require(r, s, "selection.seed_fallback_groups", c.selection.seed_fallback_groups >= 0,
+            "must be >= 0 (0: the nearest group only)");
     require(r, s, "selection.chain_min_radius", c.selection.chain_min_radius >= 0.0,
             "must be >= 0 (0: no bend allowance)");
     require(r, s, "selection.chain_prior_tolerance", c.selection.chain_prior_tolerance >= 0.0,

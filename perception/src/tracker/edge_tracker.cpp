@@ -221,6 +221,20 @@ double detail::structure_end(const std::vector<double>& sorted_s, double toleran
   return last > 1.0 + tolerance && last < 2.0 - tolerance ? sorted_s[n - 2] : sorted_s.back();
 }
 
+// A loop through three returns round the scanner gave θ̃ ≈ ±175°; a wall
+// crossing the heading line ahead, extended back, put a left-side robot at
+// y = +4.3 m (docs/real_data.md). Whatever their fit, neither is the row.
+const char* detail::implausible_edge(const control::FrenetState& at_robot, control::Side side,
+                                     double max_curvature) {
+  if (max_curvature > 0.0 && !(std::abs(at_robot.curvature) <= max_curvature)) {
+    return "implausible curvature at the robot";
+  }
+  if (!(std::abs(at_robot.theta) < 0.5 * M_PI)) return "edge runs against the travel direction";
+  if (!((side == control::Side::Right ? 1.0 : -1.0) * at_robot.y > 0.0))
+    return "edge on the wrong side of the robot";
+  return nullptr;
+}
+
 const char* to_string(Method m) {
   switch (m) {
     case Method::EdgeTrack: return "edgetrack";
@@ -270,7 +284,8 @@ EdgeFit EdgeTracker::fit(const std::vector<Eigen::Vector2d>& points, const data:
 
 std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureModel>& models,
                                                  const data::Pose2& robot, control::Side side,
-                                                 double y_d, bool& short_retry) const {
+                                                 double y_d, bool& short_retry,
+                                                 int skip_groups) const {
   short_retry = false;
   const SelectionConfig& c = config_.selection;
   const double sign = side == control::Side::Left ? 1.0 : -1.0;
@@ -364,8 +379,17 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureMode
   }
   std::sort(seeds.begin(), seeds.end(),
             [&](const Cand* a, const Cand* b) { return sign * a->r.y() < sign * b->r.y(); });
-  for (std::size_t i = 0; i < seeds.size(); ++i) {
-    if (i > 0 && sign * (seeds[i]->r.y() - seeds[i - 1]->r.y()) > c.row_gap) break;
+  auto gap_before = [&](std::size_t i) {
+    return sign * (seeds[i]->r.y() - seeds[i - 1]->r.y()) > c.row_gap;
+  };
+  std::size_t first = 0;
+  for (int g = 0; g < skip_groups && first < seeds.size(); ++g) {
+    do ++first;
+    while (first < seeds.size() && !gap_before(first));
+  }
+  if (skip_groups > 0 && first >= seeds.size()) return {};
+  for (std::size_t i = first; i < seeds.size(); ++i) {
+    if (i > first && gap_before(i)) break;
     chain.push_back(seeds[i]);
   }
   if (chain.empty() && tracking) {
@@ -711,6 +735,17 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
 
   bool short_retry = false;
   out.edge_points = select(models, robot, in.side, in.y_d, short_retry);
+  for (int g = 1; g <= config_.selection.seed_fallback_groups &&
+                  static_cast<int>(out.edge_points.size()) < config_.validity.min_points;
+       ++g) {
+    bool retry = false;
+    auto further = select(models, robot, in.side, in.y_d, retry, g);
+    if (further.empty()) break;  // no group that far out
+    if (further.size() > out.edge_points.size()) {
+      out.edge_points = std::move(further);
+      short_retry = retry;
+    }
+  }
   out.candidates = std::move(candidates);
   out.times.select = ms_since(clock);
   if (static_cast<int>(out.edge_points.size()) < config_.validity.min_points) {
@@ -772,8 +807,8 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
   const auto proj = f.curve.project({robot.x, robot.y, robot.yaw});
   // A curve no row has is not kept as the previous Γ either: the next scan
   // would gate its candidates and its consensus around it.
-  const double max_c = config_.validity.max_curvature;
-  const bool implausible = max_c > 0.0 && !(std::abs(proj.state.curvature) <= max_c);
+  const char* implausible =
+      detail::implausible_edge(proj.state, in.side, config_.validity.max_curvature);
   tracking_ = !implausible;
   if (!implausible) last_curve_ = f.curve;
 
@@ -796,7 +831,7 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
   }
   last_xy_ = {robot.x, robot.y};
   if (implausible) {
-    out.status = note + "implausible curvature at the robot";
+    out.status = note + implausible;
   } else if (!(s <= s_last + config_.validity.front_margin)) {
     out.status = note + "past the end of the structure";
   } else if (!(s >= s_first - back_limit(config_.validity, along.back() - s_first))) {

@@ -30,6 +30,11 @@ struct SelectionConfig {
   double gate = 0.5;            // m around the previous Γ once tracking
   double gate_growth = 0.1;     // m of gate per m past the previous Γ's end
   double row_gap = 1.0;         // m: lateral gap that separates the near row from the next
+  // A seed group whose chain holds too few points for an estimate (a chair
+  // between the robot and the wall, a lone weed) hides nothing: the next
+  // group out, still within reach, is tried, up to this many times. Static
+  // wall behind furniture (docs/real_data.md): 0 left most scans invalid.
+  int seed_fallback_groups = 2;
   double merge_distance = 0.3;  // m: candidates closer than this are one structure
   // rad (40°): a segment more across the structure than this (the previous
   // Γ where it lies, else the robot's heading) is neither a seed nor a chain
@@ -290,9 +295,11 @@ class EdgeTracker {
   EdgeEstimate estimate(const ScanInput& scan);
   void filter(EdgeEstimate& out, const EdgeFit& fit, const data::Pose2& robot, double stamp, control::Side side);
   // short_retry: set when a two-point chain grew through the dead-end retry.
+  // skip_groups: seed from the lateral group after that many nearer ones
+  // (none there: no points).
   std::vector<Eigen::Vector2d> select(const std::vector<StructureModel>& models,
                                       const data::Pose2& robot, control::Side side, double y_d,
-                                      bool& short_retry) const;
+                                      bool& short_retry, int skip_groups = 0) const;
   EdgeFit fit(const std::vector<Eigen::Vector2d>& points, const data::Pose2& robot) const;
   // 1/m, |2c| of the consensus quadratic at most: consensus_max_curvature,
   // else 1 / selection.chain_min_radius, else 0.1.
@@ -330,6 +337,12 @@ namespace detail {
 // steps) and the last step lies strictly between 1 + tolerance and
 // 2 - tolerance median steps; then the one before. NaN for no points.
 double structure_end(const std::vector<double>& sorted_s, double tolerance);
+// Why a fitted Γ cannot be the followed structure at the robot, or nullptr.
+// Γ runs along the travel direction (|θ̃| < 90°) and lies on the followed
+// side (y > 0 for a structure on the right, ARCHITECTURE.md) by definition;
+// |c| beyond max_curvature (0: no limit) is no row. NaN fails every test.
+const char* implausible_edge(const control::FrenetState& at_robot, control::Side side,
+                             double max_curvature);
 }  // namespace detail
 
 }  // namespace edgetrack::perception
