@@ -786,7 +786,7 @@ TEST(ImportCli, RealWallsBehindFurnitureAreFollowedOnTheirSide) {
     }
     if (c.wall == 0.0) continue;
     EXPECT_GE(r.y.size(), 0.9 * static_cast<double>(r.rows)) << c.name;
-    EXPECT_GE(on_wall, r.y.size() - 5) << c.name;
+    EXPECT_GE(on_wall + 5, r.y.size()) << c.name;  // all but 5 on the wall
   }
 }
 

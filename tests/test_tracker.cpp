@@ -322,6 +322,7 @@ TEST(ImplausibleEdge, BackwardsWrongSideOrTooSharpAreNamed) {
   EXPECT_NE(implausible_edge(at(nan, 0.0, 0.0), L, 0.0), nullptr);
   EXPECT_NE(implausible_edge(at(-1.5, nan, 0.0), L, 0.0), nullptr);
   EXPECT_NE(implausible_edge(at(-1.5, 0.0, nan), L, 0.1), nullptr);
+  EXPECT_NE(implausible_edge(at(-1.5, 0.0, nan), L, 0.0), nullptr);  // with no limit too
 }
 
 // validity.end_step_tolerance: where the points keep the row's rhythm, a
@@ -854,6 +855,24 @@ TEST(EdgeTracker, AChairBeforeTheWallDoesNotHideTheWall) {
   EXPECT_NEAR(a.state.theta, 0.0, ec::deg2rad(1.0));
   EXPECT_FALSE(b.valid);
   EXPECT_NE(b.status.find("no structure"), std::string::npos) << b.status;
+}
+
+// A fallback skips whole groups, not seeds: two chairs 0.4 m apart across
+// (one group, a chain of their two points), the wall 1.45 m beyond the far
+// one. One fallback must reach the wall; skipping only the nearer chair
+// seeds the other and finds no structure.
+TEST(EdgeTracker, OneFallbackSkipsAWholeGroupOfNearerObjects) {
+  Scene scene;
+  scene.faces = {{{-3.0, -2.85}, {8.0, -2.85}}};
+  scene.trunks = {{{0.6, -1.0}, 0.2}, {{-1.0, -1.4}, 0.2}};
+  ep::TrackerConfig one;
+  one.selection.seed_fallback_groups = 1;
+  ep::EdgeTracker t(one, ed::Pose3{}, false);
+  ep::EdgeEstimate e;
+  for (int i = 0; i < 10; ++i)
+    e = feed(t, scene, {{0.0, 0.0, 0.0}, ec::Side::Right, 2.8}, 0.04 * i);
+  ASSERT_TRUE(e.valid) << e.status;
+  EXPECT_NEAR(e.state.y, 2.85, 0.03);
 }
 
 // Posts on a 6 m radius (c = 0.17 1/m), much tighter than any tree row: the

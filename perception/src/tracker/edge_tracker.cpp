@@ -226,6 +226,7 @@ double detail::structure_end(const std::vector<double>& sorted_s, double toleran
 // y = +4.3 m (docs/real_data.md). Whatever their fit, neither is the row.
 const char* detail::implausible_edge(const control::FrenetState& at_robot, control::Side side,
                                      double max_curvature) {
+  if (!std::isfinite(at_robot.curvature)) return "implausible curvature at the robot";
   if (max_curvature > 0.0 && !(std::abs(at_robot.curvature) <= max_curvature)) {
     return "implausible curvature at the robot";
   }
@@ -367,8 +368,10 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureMode
   }
   // Seed: the laterally nearest group of candidates near the robot (within
   // seed_length along it), no farther than |y_d| (or the last |y|) + margin:
-  // the followed row, never the next one, which is row_gap or more further.
-  // Each scan seeds afresh, so one bad fit does not carry over.
+  // the followed row, never the next one, which is row_gap or more further
+  // and beyond that reach. With skip_groups, the group after that many
+  // nearer ones (estimate(): seed_fallback_groups). Each scan seeds afresh,
+  // so one bad fit does not carry over.
   std::vector<const Cand*> chain;
   const double reach = std::max(std::abs(y_d), tracking ? std::abs(last_y_) : 0.0) + c.lateral_margin;
   std::vector<const Cand*> seeds;
@@ -735,13 +738,26 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
 
   bool short_retry = false;
   out.edge_points = select(models, robot, in.side, in.y_d, short_retry);
+  // While tracking, a farther group is taken only where it is the previous
+  // Γ (the wall behind a chair), not a jump to another structure (a fence
+  // beyond a row's last post).
+  const bool tracking_here = tracking_ && (last_y_ > 0.0) == (in.side == control::Side::Right);
+  auto on_previous = [&](const std::vector<Eigen::Vector2d>& pts) {
+    if (!tracking_here) return true;
+    std::size_t near = 0;
+    for (const auto& p : pts) {
+      const auto proj = last_curve_.project({p.x(), p.y(), 0.0});
+      near += proj.inside && std::abs(proj.state.y) <= config_.selection.gate;
+    }
+    return 2 * near >= pts.size();
+  };
   for (int g = 1; g <= config_.selection.seed_fallback_groups &&
                   static_cast<int>(out.edge_points.size()) < config_.validity.min_points;
        ++g) {
     bool retry = false;
     auto further = select(models, robot, in.side, in.y_d, retry, g);
     if (further.empty()) break;  // no group that far out
-    if (further.size() > out.edge_points.size()) {
+    if (further.size() > out.edge_points.size() && on_previous(further)) {
       out.edge_points = std::move(further);
       short_retry = retry;
     }
@@ -821,15 +837,19 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
   const double s_first = along.empty() ? std::numeric_limits<double>::quiet_NaN() : along.front();
   const double s_last = detail::structure_end(along, config_.validity.end_step_tolerance);
   const double s = proj.state.s;
-  // s continues across scans although each Γ has its own origin.
-  if (has_s_) {
-    const double prev = f.curve.project({last_xy_.x(), last_xy_.y(), robot.yaw}).state.s;
-    s_out_ += s - prev;
-  } else {
-    s_out_ = 0.0;
-    has_s_ = true;
+  // s continues across scans although each Γ has its own origin; not
+  // through a Γ that is not the structure (the next valid scan measures
+  // from the last pose such a curve did not move).
+  if (!implausible) {
+    if (has_s_) {
+      const double prev = f.curve.project({last_xy_.x(), last_xy_.y(), robot.yaw}).state.s;
+      s_out_ += s - prev;
+    } else {
+      s_out_ = 0.0;
+      has_s_ = true;
+    }
+    last_xy_ = {robot.x, robot.y};
   }
-  last_xy_ = {robot.x, robot.y};
   if (implausible) {
     out.status = note + implausible;
   } else if (!(s <= s_last + config_.validity.front_margin)) {
