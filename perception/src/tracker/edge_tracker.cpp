@@ -738,26 +738,13 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
 
   bool short_retry = false;
   out.edge_points = select(models, robot, in.side, in.y_d, short_retry);
-  // While tracking, a farther group is taken only where it is the previous
-  // Γ (the wall behind a chair), not a jump to another structure (a fence
-  // beyond a row's last post).
-  const bool tracking_here = tracking_ && (last_y_ > 0.0) == (in.side == control::Side::Right);
-  auto on_previous = [&](const std::vector<Eigen::Vector2d>& pts) {
-    if (!tracking_here) return true;
-    std::size_t near = 0;
-    for (const auto& p : pts) {
-      const auto proj = last_curve_.project({p.x(), p.y(), 0.0});
-      near += proj.inside && std::abs(proj.state.y) <= config_.selection.gate;
-    }
-    return 2 * near >= pts.size();
-  };
   for (int g = 1; g <= config_.selection.seed_fallback_groups &&
                   static_cast<int>(out.edge_points.size()) < config_.validity.min_points;
        ++g) {
     bool retry = false;
     auto further = select(models, robot, in.side, in.y_d, retry, g);
     if (further.empty()) break;  // no group that far out
-    if (further.size() > out.edge_points.size() && on_previous(further)) {
+    if (further.size() > out.edge_points.size()) {
       out.edge_points = std::move(further);
       short_retry = retry;
     }
