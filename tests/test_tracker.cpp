@@ -704,6 +704,13 @@ ep::EdgeEstimate feed(ep::EdgeTracker& t, const Scene& scene, const Step& s, dou
   return t.process({stamp, &pts, ed::Pose3{s.pose.x, s.pose.y, 0.0, 0.0, 0.0, s.pose.yaw}, s.side, s.y_d});
 }
 
+// The estimate after ten scans of a robot standing at the origin.
+ep::EdgeEstimate standing(ep::EdgeTracker& t, const Scene& scene, ec::Side side, double y_d) {
+  ep::EdgeEstimate e;
+  for (int i = 0; i < 10; ++i) e = feed(t, scene, {{0.0, 0.0, 0.0}, side, y_d}, 0.04 * i);
+  return e;
+}
+
 // The robot 1 m outside a wall's 90° corner (wall on its right): along y = -1
 // to x = 5, round the corner on a circle of 1 m about (5, -1), down x = 6.
 std::vector<Step> round_the_corner() {
@@ -824,9 +831,7 @@ TEST(EdgeTrackerStructures, AnEdgeThatPutsTheRobotOnTheWrongSideIsInvalid) {
   const Eigen::Vector2d at(1.5, 0.0), dir(std::cos(0.6), std::sin(0.6));
   scene.faces = {{at - 4.0 * dir, at + 6.0 * dir}};
   ep::EdgeTracker t({}, ed::Pose3{}, false);
-  ep::EdgeEstimate e;
-  for (int i = 0; i < 10; ++i)
-    e = feed(t, scene, {{0.0, 0.0, 0.0}, ec::Side::Left, -1.5}, 0.04 * i);
+  const ep::EdgeEstimate e = standing(t, scene, ec::Side::Left, -1.5);
   ASSERT_TRUE(e.has_curve) << e.status;        // an edge was fitted through the wall's left part...
   EXPECT_FALSE(e.valid) << "y " << e.state.y;  // ...and refused
   EXPECT_NE(e.status.find("wrong side"), std::string::npos) << e.status;
@@ -844,12 +849,8 @@ TEST(EdgeTracker, AChairBeforeTheWallDoesNotHideTheWall) {
   ep::TrackerConfig nearest_only;
   nearest_only.selection.seed_fallback_groups = 0;
   ep::EdgeTracker with({}, ed::Pose3{}, false), without(nearest_only, ed::Pose3{}, false);
-  ep::EdgeEstimate a, b;
-  for (int i = 0; i < 10; ++i) {
-    const Step still{{0.0, 0.0, 0.0}, ec::Side::Right, 2.8};
-    a = feed(with, scene, still, 0.04 * i);
-    b = feed(without, scene, still, 0.04 * i);
-  }
+  const ep::EdgeEstimate a = standing(with, scene, ec::Side::Right, 2.8);
+  const ep::EdgeEstimate b = standing(without, scene, ec::Side::Right, 2.8);
   ASSERT_TRUE(a.valid) << a.status;
   EXPECT_NEAR(a.state.y, 2.85, 0.03);
   EXPECT_NEAR(a.state.theta, 0.0, ec::deg2rad(1.0));
@@ -868,9 +869,7 @@ TEST(EdgeTracker, OneFallbackSkipsAWholeGroupOfNearerObjects) {
   ep::TrackerConfig one;
   one.selection.seed_fallback_groups = 1;
   ep::EdgeTracker t(one, ed::Pose3{}, false);
-  ep::EdgeEstimate e;
-  for (int i = 0; i < 10; ++i)
-    e = feed(t, scene, {{0.0, 0.0, 0.0}, ec::Side::Right, 2.8}, 0.04 * i);
+  const ep::EdgeEstimate e = standing(t, scene, ec::Side::Right, 2.8);
   ASSERT_TRUE(e.valid) << e.status;
   EXPECT_NEAR(e.state.y, 2.85, 0.03);
 }

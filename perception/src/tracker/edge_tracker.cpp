@@ -226,10 +226,9 @@ double detail::structure_end(const std::vector<double>& sorted_s, double toleran
 // y = +4.3 m (docs/real_data.md). Whatever their fit, neither is the row.
 const char* detail::implausible_edge(const control::FrenetState& at_robot, control::Side side,
                                      double max_curvature) {
-  if (!std::isfinite(at_robot.curvature)) return "implausible curvature at the robot";
-  if (max_curvature > 0.0 && !(std::abs(at_robot.curvature) <= max_curvature)) {
+  const double c = std::abs(at_robot.curvature);
+  if (!std::isfinite(c) || (max_curvature > 0.0 && c > max_curvature))
     return "implausible curvature at the robot";
-  }
   if (!(std::abs(at_robot.theta) < 0.5 * M_PI)) return "edge runs against the travel direction";
   if (!((side == control::Side::Right ? 1.0 : -1.0) * at_robot.y > 0.0))
     return "edge on the wrong side of the robot";
@@ -385,12 +384,12 @@ std::vector<Eigen::Vector2d> EdgeTracker::select(const std::vector<StructureMode
   auto gap_before = [&](std::size_t i) {
     return sign * (seeds[i]->r.y() - seeds[i - 1]->r.y()) > c.row_gap;
   };
-  std::size_t first = 0;
-  for (int g = 0; g < skip_groups && first < seeds.size(); ++g) {
+  std::size_t first = 0;  // the chosen group's nearest seed
+  for (int g = 0; g < skip_groups; ++g) {
     do ++first;
     while (first < seeds.size() && !gap_before(first));
+    if (first >= seeds.size()) return {};
   }
-  if (skip_groups > 0 && first >= seeds.size()) return {};
   for (std::size_t i = first; i < seeds.size(); ++i) {
     if (i > first && gap_before(i)) break;
     chain.push_back(seeds[i]);
