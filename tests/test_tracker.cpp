@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <random>
@@ -34,10 +35,11 @@ struct Recorded {
   std::vector<Side> sides;
 };
 
-Recorded record(const ed::Scenario& scenario) {
+// The first max_frames scans only, when given.
+Recorded record(const ed::Scenario& scenario, std::size_t max_frames = SIZE_MAX) {
   Recorded r{scenario, {}, {}};
   ed::SequenceGenerator gen(r.scenario);
-  while (!gen.done()) {
+  while (!gen.done() && r.frames.size() < max_frames) {
     r.frames.push_back(gen.next());
     r.sides.push_back({r.frames.back().piece->side, r.frames.back().piece->y_d});
     r.frames.back().piece = nullptr;
@@ -70,6 +72,7 @@ struct Errors {
   double valid_past_end = 0;  // m travelled past the last frame with a structure while still valid
   double jitter_y = 0;        // RMS change of the y error between consecutive valid scans
   double mean_y = 0;          // mean y error (bias)
+  double max_y = 0;           // largest |y error| over the valid scans
 };
 
 Errors run(const Recorded& rec, ep::Method method, const ep::TrackerConfig& config = {}) {
@@ -80,7 +83,7 @@ Errors run(const Recorded& rec, ep::Method method, const ep::TrackerConfig& conf
   double sy = 0, st = 0, travel = 0, structure_end = -1.0, last_valid = 0.0, sj = 0;
   int scored = 0, valid = 0, steps = 0;
   std::optional<double> last_error;
-  double out_mean = 0.0;
+  double out_mean = 0.0, max_abs = 0.0;
   for (std::size_t i = 0; i < rec.frames.size(); ++i) {
     const auto& f = rec.frames[i];
     if (i > 0) travel += std::hypot(f.truth.x - rec.frames[i - 1].truth.x, f.truth.y - rec.frames[i - 1].truth.y);
@@ -103,6 +106,7 @@ Errors run(const Recorded& rec, ep::Method method, const ep::TrackerConfig& conf
       ++steps;
     }
     last_error = error;
+    max_abs = std::max(max_abs, std::abs(error));
     out_mean += error;
     sy += error * error;
     st += std::pow(ec::wrap_angle(e.state.theta - f.frenet->theta), 2);
@@ -116,6 +120,7 @@ Errors run(const Recorded& rec, ep::Method method, const ep::TrackerConfig& conf
     out.mean_y = out_mean / valid;
   }
   if (steps) out.jitter_y = std::sqrt(sj / steps);
+  out.max_y = max_abs;
   return out;
 }
 
@@ -499,6 +504,28 @@ TEST(EdgeTracker, ThePreviousEdgeCarriesTheChainBackRoundATightBend) {
   EXPECT_GE(e.valid_fraction, 0.75);
   EXPECT_LE(e.max_off_row, 0.15);
   EXPECT_LE(e.rms_y, 0.03);
+}
+
+// rows-arc seed 22: beside the robot 2-6 m into the run, weeds 0.6 m behind
+// the trunks (small solid circles at the scan height; the trunks are rings
+// of low canopy) outvote the trunks' quadratic by a few per cent of the
+// votes, and the majority rule moved Γ onto them for 4 m. A jump that far
+// between two scans must hold its majority over 2 m of travel first
+// (validity.consensus_jump_hold).
+TEST(EdgeTracker, WeedsBehindTheRowDoNotPullTheEdgeOffTheTrunks) {
+  // The row's length is part of the world's random draws: 40 m (the
+  // held-out dataset), of which the first 300 scans (12 m) hold the case.
+  const Recorded rec = record(ed::make_scenario("rows-arc", 22, std::nullopt, 40.0), 300);
+  ep::TrackerConfig at_once;
+  at_once.validity.consensus_jump_hold = 0.0;
+  const Errors jumped = run(rec, ep::Method::EdgeTrack, at_once);
+  ASSERT_GE(jumped.max_y, 0.4) << "the weeds no longer win the vote: the case is gone";
+  const Errors e = run(rec, ep::Method::EdgeTrack);
+  // Measured: taken at once, max 70.5 cm, RMS 44.5 cm; held, 12.5 and 4.9 cm
+  // (what is left is a 10 cm episode at the start, before the hold).
+  EXPECT_GE(e.valid_fraction, 0.98);
+  EXPECT_LE(e.max_y, 0.25);
+  EXPECT_LE(e.rms_y, 0.08);
 }
 
 // The row is static in odom: blending the previous state, carried along the

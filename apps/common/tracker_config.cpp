@@ -149,6 +149,9 @@ constexpr Key<Validity> kValidityKeys[] = {
     {"max_curvature", &Validity::max_curvature},
     {"consensus_prior_gate", &Validity::consensus_prior_gate},
     {"consensus_prior_angle", &Validity::consensus_prior_angle},
+    {"consensus_jump", &Validity::consensus_jump},
+    {"consensus_jump_hold", &Validity::consensus_jump_hold},
+    {"consensus_jump_hold_time", &Validity::consensus_jump_hold_time},
     {"consensus_max_curvature", &Validity::consensus_max_curvature},
     {"outlier_min", &Validity::outlier_min},
     {"min_points", &Validity::min_points},
@@ -270,6 +273,12 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
             "must be >= 0 (0: no angle gate)");
     require(r, v, "validity.consensus_max_curvature", c.validity.consensus_max_curvature >= 0.0,
             "must be >= 0 (0: 1 / selection.chain_min_radius)");
+    require(r, v, "validity.consensus_jump", c.validity.consensus_jump >= 0.0,
+            "must be >= 0 (0: no jump is held back)");
+    require(r, v, "validity.consensus_jump_hold", c.validity.consensus_jump_hold >= 0.0,
+            "must be >= 0 (0: a far jump is taken at once)");
+    require(r, v, "validity.consensus_jump_hold_time", c.validity.consensus_jump_hold_time >= 0.0,
+            "must be >= 0 (0: a far jump is taken at once)");
   }
   if (const YAML::Node f = root["filter"]) {
     read_section(r, f, "filter", c.filter, kFilterKeys);

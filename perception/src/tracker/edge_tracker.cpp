@@ -115,6 +115,8 @@ struct ConsensusPrior {
   double heading = 0.0;  // rad, Γ's direction at `at` (any multiple of 2 pi: compared modulo pi)
   double gate = 0.0;     // m: a quadratic passes this close to `at` (0: any)
   double angle = 0.0;    // rad: and its line turns at most this from `heading` (0: any)
+  double jump = 0.0;     // m: a quadratic passing farther than this from `at` is a jump...
+  bool hold_jump = false;  // ...which the prior's quadratic outlasts this scan
   bool admits(const Eigen::Vector3d& q) const {
     if (gate > 0.0 && std::abs(poly2(q, at.x()) - at.y()) > gate) return false;
     // A line, not a direction: atan is within +-pi/2, Γ may point either way.
@@ -130,9 +132,16 @@ struct ConsensusPrior {
 // a curved row keeps all its trunks. Votes weigh 1/(1 + (x/length)^2)
 // (length > 0): of two sets of the same size, the one with the trunks beside
 // the robot wins (the set of far weeds used to win such ties on cost).
-std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector2d>& pts, const data::Pose2& robot,
-                                                 const ConsensusGate& gate, double max_curvature, double length,
-                                                 const ConsensusPrior* prior = nullptr) {
+// `jump`: whether, the prior's quadratics holding no majority, the best of
+// all jumps far off the prior, and whether the prior held it back.
+enum class Jump { None, Held, Taken };
+std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector2d>& pts,
+                                                 const data::Pose2& robot,
+                                                 const ConsensusGate& gate, double max_curvature,
+                                                 double length,
+                                                 const ConsensusPrior* prior = nullptr,
+                                                 Jump* jump = nullptr) {
+  if (jump) *jump = Jump::None;
   const std::size_t n = pts.size();
   if (n < 4 || n > 40) return pts;
   std::vector<Eigen::Vector2d> r(n);
@@ -147,9 +156,10 @@ std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector
   // and among all (the fallback when the prior's holds no majority).
   struct Best {
     double votes = 0.0, cost = 1e18;
+    int count = 0;
     Eigen::Vector3d q = Eigen::Vector3d::Zero();
-    void offer(double v, double c, const Eigen::Vector3d& cand) {
-      if (v > votes + 1e-9 || (v > votes - 1e-9 && c < cost)) *this = {v, c, cand};
+    void offer(double v, double c, int k, const Eigen::Vector3d& cand) {
+      if (v > votes + 1e-9 || (v > votes - 1e-9 && c < cost)) *this = {v, c, k, cand};
     }
   };
   Best with_prior, any;
@@ -163,24 +173,34 @@ std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector
         const Eigen::Vector3d q = a.colPivHouseholderQr().solve(Eigen::Vector3d(r[i].y(), r[j].y(), r[k].y()));
         if (!q.allFinite() || std::abs(2.0 * q(2)) > max_curvature) continue;
         double votes = 0.0, cost = 0.0;
+        int count = 0;
         for (std::size_t m = 0; m < n; ++m) {
           const Eigen::Vector2d& p = r[m];
           const double e = std::abs(p.y() - poly2(q, p.x()));
           if (e <= limit[m]) {
             votes += vote[m];
             cost += e;
+            ++count;
           }
         }
-        any.offer(votes, cost, q);
-        if (prior && prior->admits(q)) with_prior.offer(votes, cost, q);
+        any.offer(votes, cost, count, q);
+        if (prior && prior->admits(q)) with_prior.offer(votes, cost, count, q);
       }
     }
   }
   double total_votes = 0.0;
   for (double v : vote) total_votes += v;
-  // No clear consensus: with a prior, try without it; else leave it to the fit.
-  const Best* best = prior && 2.0 * with_prior.votes >= total_votes ? &with_prior : &any;
-  if (2.0 * best->votes < total_votes) return pts;
+  // No clear consensus: with a prior, try without it, unless the best
+  // quadratic then jumps far off it and the jump is still held back; else
+  // leave it to the fit.
+  bool use_prior = prior && 2.0 * with_prior.votes >= total_votes;
+  if (prior && !use_prior && prior->jump > 0.0 &&
+      std::abs(poly2(any.q, prior->at.x()) - prior->at.y()) > prior->jump) {
+    use_prior = prior->hold_jump && with_prior.count >= 3;
+    if (jump) *jump = use_prior ? Jump::Held : Jump::Taken;
+  }
+  const Best* best = use_prior ? &with_prior : &any;
+  if (!use_prior && 2.0 * best->votes < total_votes) return pts;
   std::vector<Eigen::Vector2d> out;
   for (std::size_t i = 0; i < n; ++i) {
     if (std::abs(r[i].y() - poly2(best->q, r[i].x())) <= limit[i]) out.push_back(pts[i]);
@@ -264,6 +284,8 @@ void EdgeTracker::reset() {
   filtered_.reset();
   map_.clear();
   has_last_ = tracking_ = has_s_ = acquired_ = false;
+  track_.since.reset();
+  jump_.since.reset();
 }
 
 double EdgeTracker::consensus_curvature_limit() const {
@@ -271,6 +293,18 @@ double EdgeTracker::consensus_curvature_limit() const {
   return config_.validity.consensus_max_curvature > 0.0 ? config_.validity.consensus_max_curvature
          : r_min > 0.0                                   ? 1.0 / r_min
                                                          : 0.1;
+}
+
+bool EdgeTracker::hold_jump(double stamp) const {
+  const ValidityConfig& v = config_.validity;
+  if (!(v.consensus_jump_hold > 0.0 && v.consensus_jump_hold_time > 0.0) || !track_.since)
+    return false;
+  // Counted in scans, this one included: the jump waits fewer scans than
+  // the track had lasted when it began (a one-scan track holds none back).
+  const int track_scans = track_.scans - (jump_.since ? jump_.scans : 0);
+  const int jump_scans = (jump_.since ? jump_.scans : 0) + 1;
+  return jump_scans < track_scans &&
+         !jump_.lasted(stamp, v.consensus_jump_hold, v.consensus_jump_hold_time);
 }
 
 EdgeFit EdgeTracker::fit(const std::vector<Eigen::Vector2d>& points, const data::Pose2& robot) const {
@@ -761,18 +795,31 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
     // than the gate from the previous Γ, or turns it by more than the
     // angle, is a weed's, not the row's.
     const ValidityConfig& v = config_.validity;
+    const Eigen::Vector2d here(robot.x, robot.y);
+    for (Span* span : {&track_, &jump_}) {
+      span->travel += (here - consensus_xy_).norm();
+      ++span->scans;
+    }
+    consensus_xy_ = here;
     std::optional<ConsensusPrior> prior;
     const bool same_side = (last_y_ > 0.0) == (in.side == control::Side::Right);
     if (tracking_ && same_side && (v.consensus_prior_gate > 0.0 || v.consensus_prior_angle > 0.0)) {
       const auto foot = last_curve_.project({robot.x, robot.y, robot.yaw});
       if (foot.inside) {
-        prior = ConsensusPrior{to_robot(foot.foot, robot),
-                               last_curve_.heading(foot.state.s) - robot.yaw,
-                               v.consensus_prior_gate, v.consensus_prior_angle};
+        prior = ConsensusPrior{
+            to_robot(foot.foot, robot), last_curve_.heading(foot.state.s) - robot.yaw,
+            v.consensus_prior_gate,     v.consensus_prior_angle,
+            v.consensus_jump,           hold_jump(in.stamp)};
       }
     }
-    auto consensus = quadratic_consensus(out.edge_points, robot, {v.consensus_threshold, v.consensus_threshold_growth},
-                                         consensus_curvature_limit(), v.consensus_length, prior ? &*prior : nullptr);
+    if (!prior) track_.since.reset();  // this scan's Γ starts a new track
+    Jump jump = Jump::None;
+    auto consensus = quadratic_consensus(
+        out.edge_points, robot, {v.consensus_threshold, v.consensus_threshold_growth},
+        consensus_curvature_limit(), v.consensus_length, prior ? &*prior : nullptr, &jump);
+    if (jump != Jump::Held) jump_.since.reset();
+    if (jump == Jump::Held && !jump_.since) jump_.restart(in.stamp);
+    if (jump == Jump::Taken || !track_.since) track_.restart(in.stamp);
     if (static_cast<int>(consensus.size()) >= config_.validity.min_points) out.edge_points = std::move(consensus);
   }
   EdgeFit f = fit(out.edge_points, robot);

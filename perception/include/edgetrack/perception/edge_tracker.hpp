@@ -126,6 +126,23 @@ struct ValidityConfig {
   // turned Γ by 10 deg in one scan and the robot followed it (closed loop,
   // rows-arc seed 3, 4WS: e_y RMS 5.9 -> 2.4 cm).
   double consensus_prior_angle = 0.1;
+  // m: while tracking, a consensus quadratic that passes farther than this
+  // from the previous Γ beside the robot is a jump no row makes between
+  // two scans (the robot moves a few cm): it replaces the previous Γ's
+  // quadratic only once it has kept the majority over consensus_jump_hold
+  // metres of travel. Until then the previous Γ's best quadratic gates the
+  // points, whatever its share of the votes. Held-out rows-arc and
+  // rows-scurve seed 22: weeds 0.6 m behind the trunks beside the robot
+  // outvoted them by 3.0 to 2.9 and held Γ there for 4 m (y RMS 25 cm).
+  double consensus_jump = 0.4;
+  // m of travel or s, whichever comes first (a robot standing still sees
+  // the same scan again: time releases it), and for fewer scans than the
+  // track had lasted when the jump began: a track that began with a jump,
+  // or after an invalid scan, may be the wrong one (a one-scan furniture
+  // fit in front of the real static wall). 0 (or consensus_jump 0): a far
+  // jump is taken at once (the majority rule alone).
+  double consensus_jump_hold = 2.0;
+  double consensus_jump_hold_time = 2.0;
   // 1/m: the consensus quadratic curves at most this much (|2c|); 0: from
   // selection.chain_min_radius (1/R, or 0.1 when that is 0). 1.2x the
   // tightest row of the suite (R 20 m): a bound at that row's own curvature
@@ -304,6 +321,9 @@ class EdgeTracker {
   // 1/m, |2c| of the consensus quadratic at most: consensus_max_curvature,
   // else 1 / selection.chain_min_radius, else 0.1.
   double consensus_curvature_limit() const;
+  // validity.consensus_jump_hold: whether the track, having lasted, still
+  // holds back a far jump of the consensus at this stamp.
+  bool hold_jump(double stamp) const;
 
   TrackerConfig config_;
   data::Pose3 sensor_in_base_;
@@ -313,6 +333,23 @@ class EdgeTracker {
   double last_stamp_ = 0.0;
   data::Pose3 last_pose_{};
   bool tracking_ = false;
+  // validity.consensus_jump_hold: since when (stamp) and over what travel
+  // the current track has lasted, and a far jump off it has been wanted.
+  struct Span {
+    std::optional<double> since;
+    double travel = 0.0;  // m
+    int scans = 0;        // consensus scans after the one it began with
+    void restart(double stamp) {
+      since = stamp;
+      travel = 0.0;
+      scans = 0;
+    }
+    bool lasted(double stamp, double metres, double seconds) const {
+      return since && (travel >= metres || stamp - *since >= seconds);
+    }
+  };
+  Span track_, jump_;
+  Eigen::Vector2d consensus_xy_ = Eigen::Vector2d::Zero();  // the robot at the last consensus
   // Valid without a two-point retry since the start or the last reset, on
   // any side (a side switch keeps it: the new side gets the 3-point retry).
   bool acquired_ = false;
