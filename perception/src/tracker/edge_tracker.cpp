@@ -196,7 +196,14 @@ std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector
   bool use_prior = prior && 2.0 * with_prior.votes >= total_votes;
   if (prior && !use_prior && prior->jump > 0.0 &&
       std::abs(poly2(any.q, prior->at.x()) - prior->at.y()) > prior->jump) {
-    use_prior = prior->hold_jump && with_prior.count >= 3;
+    // Held by a quadratic whose points all lie behind the robot, the scan
+    // would be past the structure's end anyway: the jump is taken.
+    bool reaches = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      reaches = reaches ||
+                (r[i].x() >= 0.0 && std::abs(r[i].y() - poly2(with_prior.q, r[i].x())) <= limit[i]);
+    }
+    use_prior = prior->hold_jump && with_prior.count >= 3 && reaches;
     if (jump) *jump = use_prior ? Jump::Held : Jump::Taken;
   }
   const Best* best = use_prior ? &with_prior : &any;
