@@ -104,9 +104,9 @@ validity:
   max_curvature: 0.1     # 1/m: harder at the robot is no row: invalid (0: no limit)
   consensus_prior_gate: 0.10  # m: while tracking, the gate's quadratic passes this close to the previous edge at the robot (0: no prior)
   consensus_prior_angle: 0.1  # rad: ...and turns by at most this from it there (0: no angle gate)
-  consensus_jump: 0.4    # m: a consensus that moves the edge beside the robot farther than this off the previous one...
-  consensus_jump_hold: 2.0  # m of travel: ...must keep the majority this long before it is taken (0: at once)
-  consensus_jump_hold_time: 2.0  # s: ...or this long, whichever comes first (a robot standing still)
+  consensus_jump: 0.4    # m: a consensus that would move the edge beside the robot farther than this off the previous one is held back... (0: never)
+  consensus_jump_hold: 2.0  # m of travel: ...for at most this long (0: never held)
+  consensus_jump_hold_time: 2.0  # s: ...or this long, or one scan less than the track had lasted, whichever comes first
   consensus_length: 5.0  # m: a vote weighs 1/(1+(x/L)^2), x along the robot: near trunks outvote far weeds (0: equal)
   consensus_max_curvature: 0.06  # 1/m: |2c| of the gate's quadratic at most (1.2x the tightest row, R 20 m; 0: 1/chain_min_radius)
 filter:                  # the row is static in odom: the previous state, carried along the new edge, is blended in

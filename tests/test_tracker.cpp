@@ -510,8 +510,8 @@ TEST(EdgeTracker, ThePreviousEdgeCarriesTheChainBackRoundATightBend) {
 // the trunks (small solid circles at the scan height; the trunks are rings
 // of low canopy) outvote the trunks' quadratic by a few per cent of the
 // votes, and the majority rule moved Γ onto them for 4 m. A jump that far
-// between two scans must hold its majority over 2 m of travel first
-// (validity.consensus_jump_hold).
+// between two scans is now held back for up to 2 m of travel or 2 s
+// (validity.consensus_jump_hold, _time).
 TEST(EdgeTracker, WeedsBehindTheRowDoNotPullTheEdgeOffTheTrunks) {
   // The row's length is part of the world's random draws: 40 m (the
   // held-out dataset), of which the first 300 scans (12 m) hold the case.
@@ -522,7 +522,11 @@ TEST(EdgeTracker, WeedsBehindTheRowDoNotPullTheEdgeOffTheTrunks) {
   ASSERT_GE(jumped.max_y, 0.4) << "the weeds no longer win the vote: the case is gone";
   const Errors e = run(rec, ep::Method::EdgeTrack);
   // Measured: taken at once, max 70.5 cm, RMS 44.5 cm; held, 12.5 and 4.9 cm
-  // (what is left is a 10 cm episode at the start, before the hold).
+  // (what is left is a 10 cm episode at the start, before the hold), valid
+  // 100 %. Not in the sanitizer build: under clang -O1 the weeds win 2 m
+  // later, when the trunk beside the robot has just passed behind it, and
+  // a prior with no point ahead holds nothing (49 cm max;
+  // scripts/test_sanitize.sh).
   EXPECT_GE(e.valid_fraction, 0.98);
   EXPECT_LE(e.max_y, 0.25);
   EXPECT_LE(e.rms_y, 0.08);

@@ -120,11 +120,12 @@ TEST(TrackerConfig, ErrorsNameTheField) {
   EXPECT_THAT(error_of("filter: {max_jump: 0}\n"), HasSubstr("filter.max_jump"));
   EXPECT_THAT(error_of("validity: {consensus_prior_gate: -1}\n"), HasSubstr("validity.consensus_prior_gate"));
   EXPECT_THAT(error_of("validity: {consensus_prior_angle: -0.1}\n"), HasSubstr("validity.consensus_prior_angle"));
-  EXPECT_THAT(error_of("validity: {consensus_jump: -0.4}\n"), HasSubstr("validity.consensus_jump"));
+  EXPECT_THAT(error_of("validity: {consensus_jump: -0.4}\n"),
+              HasSubstr("validity.consensus_jump: must"));
   EXPECT_THAT(error_of("validity: {consensus_jump_hold: -2}\n"),
-              HasSubstr("validity.consensus_jump_hold"));
+              HasSubstr("validity.consensus_jump_hold: must"));
   EXPECT_THAT(error_of("validity: {consensus_jump_hold_time: -1}\n"),
-              HasSubstr("validity.consensus_jump_hold_time"));
+              HasSubstr("validity.consensus_jump_hold_time: must"));
   EXPECT_THAT(error_of("validity: {consensus_threshold: -0.1}\n"), HasSubstr("validity.consensus_threshold"));
   EXPECT_THAT(error_of("validity: {consensus_threshold_growth: -0.001}\n"),
               HasSubstr("validity.consensus_threshold_growth"));

@@ -274,11 +274,11 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
     require(r, v, "validity.consensus_max_curvature", c.validity.consensus_max_curvature >= 0.0,
             "must be >= 0 (0: 1 / selection.chain_min_radius)");
     require(r, v, "validity.consensus_jump", c.validity.consensus_jump >= 0.0,
-            "must be >= 0 (0: no jump is held back)");
+            "must be >= 0 (0: no jump is held)");
     require(r, v, "validity.consensus_jump_hold", c.validity.consensus_jump_hold >= 0.0,
-            "must be >= 0 (0: a far jump is taken at once)");
+            "must be >= 0 (0: no jump is held)");
     require(r, v, "validity.consensus_jump_hold_time", c.validity.consensus_jump_hold_time >= 0.0,
-            "must be >= 0 (0: a far jump is taken at once)");
+            "must be >= 0 (0: no jump is held)");
   }
   if (const YAML::Node f = root["filter"]) {
     read_section(r, f, "filter", c.filter, kFilterKeys);

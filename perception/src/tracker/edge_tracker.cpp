@@ -115,8 +115,9 @@ struct ConsensusPrior {
   double heading = 0.0;  // rad, Γ's direction at `at` (any multiple of 2 pi: compared modulo pi)
   double gate = 0.0;     // m: a quadratic passes this close to `at` (0: any)
   double angle = 0.0;    // rad: and its line turns at most this from `heading` (0: any)
-  double jump = 0.0;     // m: a quadratic passing farther than this from `at` is a jump...
-  bool hold_jump = false;  // ...which the prior's quadratic outlasts this scan
+  double jump_distance = 0.0;  // m: a quadratic passing farther than this from `at` is a jump...
+  bool hold_allowed = false;   // ...which may still be held back this scan...
+  int min_points = 3;          // ...by a quadratic of the prior's with this many points
   bool admits(const Eigen::Vector3d& q) const {
     if (gate > 0.0 && std::abs(poly2(q, at.x()) - at.y()) > gate) return false;
     // A line, not a direction: atan is within +-pi/2, Γ may point either way.
@@ -133,17 +134,19 @@ struct ConsensusPrior {
 // (length > 0): of two sets of the same size, the one with the trunks beside
 // the robot wins (the set of far weeds used to win such ties on cost).
 // `jump`: whether, the prior's quadratics holding no majority, the best of
-// all jumps far off the prior, and whether the prior held it back.
-enum class Jump { None, Held, Taken };
+// all (majority or not) jumps far off the prior, and whether the prior held
+// it back; Skipped: too few or too many points for a consensus.
+enum class Jump { Skipped, None, Held, Taken };
 std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector2d>& pts,
                                                  const data::Pose2& robot,
                                                  const ConsensusGate& gate, double max_curvature,
                                                  double length,
                                                  const ConsensusPrior* prior = nullptr,
                                                  Jump* jump = nullptr) {
-  if (jump) *jump = Jump::None;
+  if (jump) *jump = Jump::Skipped;
   const std::size_t n = pts.size();
   if (n < 4 || n > 40) return pts;
+  if (jump) *jump = Jump::None;
   std::vector<Eigen::Vector2d> r(n);
   std::vector<double> vote(n, 1.0);
   std::vector<double> limit(n);  // the gate at each point, once (the search below is ~n^4)
@@ -190,27 +193,31 @@ std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector
   }
   double total_votes = 0.0;
   for (double v : vote) total_votes += v;
+  auto inlier = [&](const Eigen::Vector3d& q, std::size_t i) {
+    return std::abs(r[i].y() - poly2(q, r[i].x())) <= limit[i];
+  };
   // No clear consensus: with a prior, try without it, unless the best
   // quadratic then jumps far off it and the jump is still held back; else
   // leave it to the fit.
   bool use_prior = prior && 2.0 * with_prior.votes >= total_votes;
-  if (prior && !use_prior && prior->jump > 0.0 &&
-      std::abs(poly2(any.q, prior->at.x()) - prior->at.y()) > prior->jump) {
+  if (prior && !use_prior && prior->jump_distance > 0.0 &&
+      std::abs(poly2(any.q, prior->at.x()) - prior->at.y()) > prior->jump_distance) {
     // Held by a quadratic whose points all lie behind the robot, the scan
-    // would be past the structure's end anyway: the jump is taken.
+    // would be past the structure's end anyway: the jump is taken. (Holding
+    // it too, invalid rather than on the weeds, was worse on fresh seeds:
+    // rows-straight seed 31 5.4 -> 10.5 cm.)
     bool reaches = false;
-    for (std::size_t i = 0; i < n; ++i) {
-      reaches = reaches ||
-                (r[i].x() >= 0.0 && std::abs(r[i].y() - poly2(with_prior.q, r[i].x())) <= limit[i]);
-    }
-    use_prior = prior->hold_jump && with_prior.count >= 3 && reaches;
+    for (std::size_t i = 0; i < n && !reaches; ++i)
+      reaches = r[i].x() >= 0.0 && inlier(with_prior.q, i);
+    use_prior =
+        prior->hold_allowed && with_prior.count >= std::max(3, prior->min_points) && reaches;
     if (jump) *jump = use_prior ? Jump::Held : Jump::Taken;
   }
   const Best* best = use_prior ? &with_prior : &any;
   if (!use_prior && 2.0 * best->votes < total_votes) return pts;
   std::vector<Eigen::Vector2d> out;
   for (std::size_t i = 0; i < n; ++i) {
-    if (std::abs(r[i].y() - poly2(best->q, r[i].x())) <= limit[i]) out.push_back(pts[i]);
+    if (inlier(best->q, i)) out.push_back(pts[i]);
   }
   return out;
 }
@@ -302,7 +309,7 @@ double EdgeTracker::consensus_curvature_limit() const {
                                                          : 0.1;
 }
 
-bool EdgeTracker::hold_jump(double stamp) const {
+bool EdgeTracker::jump_hold_allowed(double stamp) const {
   const ValidityConfig& v = config_.validity;
   if (!(v.consensus_jump_hold > 0.0 && v.consensus_jump_hold_time > 0.0) || !track_.since)
     return false;
@@ -804,6 +811,7 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
     const ValidityConfig& v = config_.validity;
     const Eigen::Vector2d here(robot.x, robot.y);
     for (Span* span : {&track_, &jump_}) {
+      if (!span->since) continue;
       span->travel += (here - consensus_xy_).norm();
       ++span->scans;
     }
@@ -813,10 +821,13 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
     if (tracking_ && same_side && (v.consensus_prior_gate > 0.0 || v.consensus_prior_angle > 0.0)) {
       const auto foot = last_curve_.project({robot.x, robot.y, robot.yaw});
       if (foot.inside) {
-        prior = ConsensusPrior{
-            to_robot(foot.foot, robot), last_curve_.heading(foot.state.s) - robot.yaw,
-            v.consensus_prior_gate,     v.consensus_prior_angle,
-            v.consensus_jump,           hold_jump(in.stamp)};
+        prior = ConsensusPrior{to_robot(foot.foot, robot),
+                               last_curve_.heading(foot.state.s) - robot.yaw,
+                               v.consensus_prior_gate,
+                               v.consensus_prior_angle,
+                               v.consensus_jump,
+                               jump_hold_allowed(in.stamp),
+                               v.min_points};
       }
     }
     if (!prior) track_.since.reset();  // this scan's Γ starts a new track
@@ -824,7 +835,7 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
     auto consensus = quadratic_consensus(
         out.edge_points, robot, {v.consensus_threshold, v.consensus_threshold_growth},
         consensus_curvature_limit(), v.consensus_length, prior ? &*prior : nullptr, &jump);
-    if (jump != Jump::Held) jump_.since.reset();
+    if (jump == Jump::None || jump == Jump::Taken) jump_.since.reset();
     if (jump == Jump::Held && !jump_.since) jump_.restart(in.stamp);
     if (jump == Jump::Taken || !track_.since) track_.restart(in.stamp);
     if (static_cast<int>(consensus.size()) >= config_.validity.min_points) out.edge_points = std::move(consensus);

@@ -126,21 +126,23 @@ struct ValidityConfig {
   // turned Γ by 10 deg in one scan and the robot followed it (closed loop,
   // rows-arc seed 3, 4WS: e_y RMS 5.9 -> 2.4 cm).
   double consensus_prior_angle = 0.1;
-  // m: while tracking, a consensus quadratic that passes farther than this
-  // from the previous Γ beside the robot is a jump no row makes between
-  // two scans (the robot moves a few cm): it replaces the previous Γ's
-  // quadratic only once it has kept the majority over consensus_jump_hold
-  // metres of travel. Until then the previous Γ's best quadratic gates the
-  // points, whatever its share of the votes. Held-out rows-arc and
-  // rows-scurve seed 22: weeds 0.6 m behind the trunks beside the robot
-  // outvoted them by 3.0 to 2.9 and held Γ there for 4 m (y RMS 25 cm).
+  // m: while tracking, when none of the previous Γ's quadratics holds half
+  // the votes and the best of all (majority or not) passes farther than
+  // this from the previous Γ beside the robot, that is a jump no row makes
+  // between two scans (the robot moves a few cm). The previous Γ's best
+  // quadratic keeps gating the points, whatever its share of the votes,
+  // until the hold below runs out. Not held by a quadratic of fewer than
+  // max(3, min_points) points or with none ahead of the robot (that scan
+  // is past the end anyway). Held-out rows-arc and rows-scurve seed 22:
+  // weeds 0.6 m behind the trunks beside the robot outvoted them by 3.0 to
+  // 2.9 and held Γ there for 4 m (y RMS 25 cm). 0: no jump is held.
   double consensus_jump = 0.4;
-  // m of travel or s, whichever comes first (a robot standing still sees
-  // the same scan again: time releases it), and for fewer scans than the
-  // track had lasted when the jump began: a track that began with a jump,
-  // or after an invalid scan, may be the wrong one (a one-scan furniture
-  // fit in front of the real static wall). 0 (or consensus_jump 0): a far
-  // jump is taken at once (the majority rule alone).
+  // The hold lasts at most this travel (m), this time (s; a robot standing
+  // still sees the same scan again), or one scan less than the track had
+  // lasted when the jump began, whichever comes first: a track that began
+  // with a jump, or after an invalid scan, may be the wrong one (a
+  // one-scan furniture fit in front of the real static wall). Either 0: no
+  // jump is held (the majority rule alone).
   double consensus_jump_hold = 2.0;
   double consensus_jump_hold_time = 2.0;
   // 1/m: the consensus quadratic curves at most this much (|2c|); 0: from
@@ -323,7 +325,7 @@ class EdgeTracker {
   double consensus_curvature_limit() const;
   // validity.consensus_jump_hold: whether the track, having lasted, still
   // holds back a far jump of the consensus at this stamp.
-  bool hold_jump(double stamp) const;
+  bool jump_hold_allowed(double stamp) const;
 
   TrackerConfig config_;
   data::Pose3 sensor_in_base_;
