@@ -118,8 +118,9 @@ struct ConsensusPrior {
   double jump_distance = 0.0;  // m: a quadratic passing farther than this from `at` is a jump...
   bool hold_allowed = false;   // ...which may still be held back this scan...
   int min_points = 3;          // ...by a quadratic of the prior's with this many points
+  double offset(const Eigen::Vector3d& q) const { return std::abs(poly2(q, at.x()) - at.y()); }
   bool admits(const Eigen::Vector3d& q) const {
-    if (gate > 0.0 && std::abs(poly2(q, at.x()) - at.y()) > gate) return false;
+    if (gate > 0.0 && offset(q) > gate) return false;
     // A line, not a direction: atan is within +-pi/2, Γ may point either way.
     return angle <= 0.0 || std::abs(std::remainder(std::atan(slope2(q, at.x())) - heading, M_PI)) <= angle;
   }
@@ -201,7 +202,7 @@ std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector
   // leave it to the fit.
   bool use_prior = prior && 2.0 * with_prior.votes >= total_votes;
   if (prior && !use_prior && prior->jump_distance > 0.0 &&
-      std::abs(poly2(any.q, prior->at.x()) - prior->at.y()) > prior->jump_distance) {
+      prior->offset(any.q) > prior->jump_distance) {
     // Held by a quadratic whose points all lie behind the robot, the scan
     // would be past the structure's end anyway: the jump is taken. (Holding
     // it too, invalid rather than on the weeds, was worse on fresh seeds:
@@ -315,10 +316,10 @@ bool EdgeTracker::jump_hold_allowed(double stamp) const {
     return false;
   // Counted in scans, this one included: the jump waits fewer scans than
   // the track had lasted when it began (a one-scan track holds none back).
-  const int track_scans = track_.scans - (jump_.since ? jump_.scans : 0);
-  const int jump_scans = (jump_.since ? jump_.scans : 0) + 1;
-  return jump_scans < track_scans &&
-         !jump_.lasted(stamp, v.consensus_jump_hold, v.consensus_jump_hold_time);
+  const int began = jump_.since ? jump_.scan : consensus_scans_;
+  if (!(consensus_scans_ - began + 1 < began - track_.scan)) return false;
+  return !jump_.since || (consensus_travel_ - jump_.travel < v.consensus_jump_hold &&
+                          stamp - *jump_.since < v.consensus_jump_hold_time);
 }
 
 EdgeFit EdgeTracker::fit(const std::vector<Eigen::Vector2d>& points, const data::Pose2& robot) const {
@@ -810,12 +811,9 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
     // angle, is a weed's, not the row's.
     const ValidityConfig& v = config_.validity;
     const Eigen::Vector2d here(robot.x, robot.y);
-    for (Span* span : {&track_, &jump_}) {
-      if (!span->since) continue;
-      span->travel += (here - consensus_xy_).norm();
-      ++span->scans;
-    }
+    consensus_travel_ += (here - consensus_xy_).norm();
     consensus_xy_ = here;
+    ++consensus_scans_;
     std::optional<ConsensusPrior> prior;
     const bool same_side = (last_y_ > 0.0) == (in.side == control::Side::Right);
     if (tracking_ && same_side && (v.consensus_prior_gate > 0.0 || v.consensus_prior_angle > 0.0)) {
@@ -835,9 +833,10 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
     auto consensus = quadratic_consensus(
         out.edge_points, robot, {v.consensus_threshold, v.consensus_threshold_growth},
         consensus_curvature_limit(), v.consensus_length, prior ? &*prior : nullptr, &jump);
+    const Span now{in.stamp, consensus_travel_, consensus_scans_};
     if (jump == Jump::None || jump == Jump::Taken) jump_.since.reset();
-    if (jump == Jump::Held && !jump_.since) jump_.restart(in.stamp);
-    if (jump == Jump::Taken || !track_.since) track_.restart(in.stamp);
+    if (jump == Jump::Held && !jump_.since) jump_ = now;
+    if (jump == Jump::Taken || !track_.since) track_ = now;
     if (static_cast<int>(consensus.size()) >= config_.validity.min_points) out.edge_points = std::move(consensus);
   }
   EdgeFit f = fit(out.edge_points, robot);

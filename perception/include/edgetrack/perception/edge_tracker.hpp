@@ -335,23 +335,18 @@ class EdgeTracker {
   double last_stamp_ = 0.0;
   data::Pose3 last_pose_{};
   bool tracking_ = false;
-  // validity.consensus_jump_hold: since when (stamp) and over what travel
-  // the current track has lasted, and a far jump off it has been wanted.
+  // validity.consensus_jump_hold: the robot's travel and the number of
+  // scans through the consensus so far, and where the current track and a
+  // far jump off it (wanted since) began on both counts.
+  double consensus_travel_ = 0.0;  // m
+  int consensus_scans_ = 0;
+  Eigen::Vector2d consensus_xy_ = Eigen::Vector2d::Zero();  // the robot at the last consensus
   struct Span {
-    std::optional<double> since;
-    double travel = 0.0;  // m
-    int scans = 0;        // consensus scans after the one it began with
-    void restart(double stamp) {
-      since = stamp;
-      travel = 0.0;
-      scans = 0;
-    }
-    bool lasted(double stamp, double metres, double seconds) const {
-      return since && (travel >= metres || stamp - *since >= seconds);
-    }
+    std::optional<double> since;  // stamp; empty: not running
+    double travel = 0.0;          // consensus_travel_ then
+    int scan = 0;                 // consensus_scans_ then
   };
   Span track_, jump_;
-  Eigen::Vector2d consensus_xy_ = Eigen::Vector2d::Zero();  // the robot at the last consensus
   // Valid without a two-point retry since the start or the last reset, on
   // any side (a side switch keeps it: the new side gets the 3-point retry).
   bool acquired_ = false;
