@@ -87,6 +87,17 @@ double back_limit(const ValidityConfig& v, double span) {
                                   : v.back_margin;
 }
 
+// Arc length of `p` on `curve`, continued along the end's tangent past either
+// end, where the projection stops. Without it a robot 5 m behind the first
+// trunk sat at the start of Γ's 3 m extension (fit.extrapolate) and passed
+// validity.back_margin's 4 m test.
+double along_extended(const data::Path2& curve, const data::Projection& proj,
+                      const Eigen::Vector2d& p) {
+  if (proj.inside) return proj.state.s;
+  const double h = curve.heading(proj.state.s);
+  return proj.state.s + (p - proj.foot).dot(Eigen::Vector2d(std::cos(h), std::sin(h)));
+}
+
 // Robot-frame coordinates (x forward, y left) of an odom point.
 Eigen::Vector2d to_robot(const Eigen::Vector2d& p, const data::Pose2& robot) {
   const double c = std::cos(robot.yaw), s = std::sin(robot.yaw);
@@ -886,13 +897,14 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
   // No points: both NaN, and the tests below call the scan invalid.
   const double s_first = along.empty() ? std::numeric_limits<double>::quiet_NaN() : along.front();
   const double s_last = detail::structure_end(along, config_.validity.end_step_tolerance);
-  const double s = proj.state.s;
+  const double s = along_extended(f.curve, proj, {robot.x, robot.y});
   // s continues across scans although each Γ has its own origin; not
   // through a Γ that is not the structure (the next valid scan measures
   // from the last pose such a curve did not move).
   if (!implausible) {
     if (has_s_) {
-      const double prev = f.curve.project({last_xy_.x(), last_xy_.y(), robot.yaw}).state.s;
+      const double prev = along_extended(
+          f.curve, f.curve.project({last_xy_.x(), last_xy_.y(), robot.yaw}), last_xy_);
       s_out_ += s - prev;
     } else {
       s_out_ = 0.0;
