@@ -384,30 +384,35 @@ TEST(EdgeTracker, AFewTrunksAheadAreNotExtrapolatedBackToTheRobot) {
 // further back used to project onto that end, s stopped there, and the
 // back margins passed whenever they allowed 3 m or more. Four trunks over
 // 6 m allow 0.6 x 6 = 3.6 m (validity.back_margin_span): 4.5 m before the
-// first is not reached yet, 2.5 m before it is (docs/perception.md,
+// first is not reached yet, 3.3 and 2.5 m before it are (docs/perception.md,
 // "Session 14").
 TEST(EdgeTracker, TheBackMarginHoldsBeyondTheExtendedEdge) {
   ed::World world;
   for (double x = 10.0; x <= 16.0; x += 2.0) add_trunk(world, x, 1.5, 0.2);
   ScannerRig rig(world);
   ep::EdgeTracker tracker(ep::TrackerConfig{}, rig.mount, false);
-  auto drive_to = [&](double from, double to) {
+  int step = 0;  // scans so far, at 1 m/s from x = 0
+  auto drive_to = [&](double x_end) {
     ep::EdgeEstimate e;
-    const int n = static_cast<int>((to - from) * rig.lidar.rate_hz);  // at 1 m/s
-    for (int i = 0; i <= n; ++i) {
-      const double t = i / rig.lidar.rate_hz;
-      const ed::Pose3 base{from + t, 0.0, 0.0, 0.0, 0.0, 0.0};
+    for (; step / rig.lidar.rate_hz <= x_end + 1e-9; ++step) {
+      const double t = step / rig.lidar.rate_hz;
+      const ed::Pose3 base{t, 0.0, 0.0, 0.0, 0.0, 0.0};
       const auto points = rig.scan(base);
-      e = tracker.process({from + t, &points, base, ec::Side::Left, -1.5});
+      e = tracker.process({t, &points, base, ec::Side::Left, -1.5});
     }
     return e;
   };
-  const ep::EdgeEstimate far = drive_to(0.0, 5.5);  // 4.5 m before the first trunk
+  const ep::EdgeEstimate far = drive_to(5.5);  // 4.5 m before the first trunk
   EXPECT_FALSE(far.valid) << "y " << far.state.y;
   EXPECT_EQ(far.status, "structure not reached yet");
-  const ep::EdgeEstimate near = drive_to(5.5, 7.5);  // 2.5 m before it
+  // 3.3 m before it the robot is still behind Γ's extension, and valid; s
+  // advances with the travel there too (it used to wait for the extension).
+  const ep::EdgeEstimate behind = drive_to(6.7);
+  EXPECT_TRUE(behind.valid) << behind.status;
+  const ep::EdgeEstimate near = drive_to(7.5);  // 2.5 m before it
   EXPECT_TRUE(near.valid) << near.status;
   EXPECT_NEAR(near.state.y, -1.5, 0.03);
+  EXPECT_NEAR(near.state.s - behind.state.s, 0.8, 0.05);
 }
 
 // Rows of trunks about 2.5 m apart on circles round the origin; the robot
