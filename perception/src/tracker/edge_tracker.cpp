@@ -137,6 +137,94 @@ struct ConsensusPrior {
   }
 };
 
+// The edge points of one consensus in the robot frame, with their votes
+// (1/(1 + (x/length)^2), length > 0: near trunks outvote far weeds) and the
+// gate at each (computed once: the search is ~n^4).
+struct ConsensusPoints {
+  std::vector<Eigen::Vector2d> r;
+  std::vector<double> vote, limit;
+  double total_votes = 0.0;
+  bool inlier(const Eigen::Vector3d& q, std::size_t i) const {
+    return std::abs(r[i].y() - poly2(q, r[i].x())) <= limit[i];
+  }
+};
+
+ConsensusPoints consensus_points(const std::vector<Eigen::Vector2d>& pts, const data::Pose2& robot,
+                                 const ConsensusGate& gate, double length) {
+  const std::size_t n = pts.size();
+  ConsensusPoints c{std::vector<Eigen::Vector2d>(n), std::vector<double>(n, 1.0),
+                    std::vector<double>(n), 0.0};
+  for (std::size_t i = 0; i < n; ++i) {
+    c.r[i] = to_robot(pts[i], robot);
+    if (length > 0.0) c.vote[i] = 1.0 / (1.0 + (c.r[i].x() / length) * (c.r[i].x() / length));
+    c.limit[i] = gate.at(c.r[i].x());
+  }
+  for (double v : c.vote) c.total_votes += v;
+  return c;
+}
+
+// The quadratic with the most votes (ties: the smaller summed residual).
+struct BestQuadratic {
+  double votes = 0.0, cost = 1e18;
+  int count = 0;  // its inliers
+  Eigen::Vector3d q = Eigen::Vector3d::Zero();
+  void offer(double v, double c, int k, const Eigen::Vector3d& cand) {
+    if (v > votes + 1e-9 || (v > votes - 1e-9 && c < cost)) *this = {v, c, k, cand};
+  }
+};
+
+// One search over every triple (|2c| <= max_curvature) keeps two winners:
+// among the quadratics the prior admits, and among all.
+struct QuadraticSearch {
+  BestQuadratic with_prior, any;
+};
+
+QuadraticSearch search_quadratics(const ConsensusPoints& c, double max_curvature,
+                                  const ConsensusPrior* prior) {
+  QuadraticSearch out;
+  const std::vector<Eigen::Vector2d>& r = c.r;
+  const std::size_t n = r.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      for (std::size_t k = j + 1; k < n; ++k) {
+        const double x0 = r[i].x(), x1 = r[j].x(), x2 = r[k].x();
+        if (std::min({std::abs(x0 - x1), std::abs(x1 - x2), std::abs(x0 - x2)}) < 0.5) continue;
+        Eigen::Matrix3d a;
+        a << 1, x0, x0 * x0, 1, x1, x1 * x1, 1, x2, x2 * x2;
+        const Eigen::Vector3d q = a.colPivHouseholderQr().solve(Eigen::Vector3d(r[i].y(), r[j].y(), r[k].y()));
+        if (!q.allFinite() || std::abs(2.0 * q(2)) > max_curvature) continue;
+        double votes = 0.0, cost = 0.0;
+        int count = 0;
+        for (std::size_t m = 0; m < n; ++m) {
+          const Eigen::Vector2d& p = r[m];
+          const double e = std::abs(p.y() - poly2(q, p.x()));
+          if (e <= c.limit[m]) {
+            votes += c.vote[m];
+            cost += e;
+            ++count;
+          }
+        }
+        out.any.offer(votes, cost, count, q);
+        if (prior && prior->admits(q)) out.with_prior.offer(votes, cost, count, q);
+      }
+    }
+  }
+  return out;
+}
+
+// Whether the prior's best quadratic may hold back a far jump this scan. Held
+// by a quadratic whose points all lie behind the robot, the scan would be
+// past the structure's end anyway: the jump is taken. (Holding it too,
+// invalid rather than on the weeds, was worse on fresh seeds: rows-straight
+// seed 31 5.4 -> 10.5 cm.)
+bool holds_jump(const ConsensusPoints& c, const BestQuadratic& with_prior,
+                const ConsensusPrior& prior) {
+  bool reaches = false;
+  for (std::size_t i = 0; i < c.r.size() && !reaches; ++i)
+    reaches = c.r[i].x() >= 0.0 && c.inlier(with_prior.q, i);
+  return prior.hold_allowed && with_prior.count >= std::max(3, prior.min_points) && reaches;
+}
+
 // Robust gate before any least-squares fit: the largest set of edge points
 // within the gate of one quadratic y = a + b x + c x^2 in the robot frame
 // (|2c| <= max_curvature), found by trying every triple (few points: cheap
@@ -159,77 +247,22 @@ std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector
   const std::size_t n = pts.size();
   if (n < 4 || n > 40) return pts;
   if (jump) *jump = Jump::None;
-  std::vector<Eigen::Vector2d> r(n);
-  std::vector<double> vote(n, 1.0);
-  std::vector<double> limit(n);  // the gate at each point, once (the search below is ~n^4)
-  for (std::size_t i = 0; i < n; ++i) {
-    r[i] = to_robot(pts[i], robot);
-    if (length > 0.0) vote[i] = 1.0 / (1.0 + (r[i].x() / length) * (r[i].x() / length));
-    limit[i] = gate.at(r[i].x());
-  }
-  // One search keeps two winners: among the quadratics through the prior,
-  // and among all (the fallback when the prior's holds no majority).
-  struct Best {
-    double votes = 0.0, cost = 1e18;
-    int count = 0;
-    Eigen::Vector3d q = Eigen::Vector3d::Zero();
-    void offer(double v, double c, int k, const Eigen::Vector3d& cand) {
-      if (v > votes + 1e-9 || (v > votes - 1e-9 && c < cost)) *this = {v, c, k, cand};
-    }
-  };
-  Best with_prior, any;
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = i + 1; j < n; ++j) {
-      for (std::size_t k = j + 1; k < n; ++k) {
-        const double x0 = r[i].x(), x1 = r[j].x(), x2 = r[k].x();
-        if (std::min({std::abs(x0 - x1), std::abs(x1 - x2), std::abs(x0 - x2)}) < 0.5) continue;
-        Eigen::Matrix3d a;
-        a << 1, x0, x0 * x0, 1, x1, x1 * x1, 1, x2, x2 * x2;
-        const Eigen::Vector3d q = a.colPivHouseholderQr().solve(Eigen::Vector3d(r[i].y(), r[j].y(), r[k].y()));
-        if (!q.allFinite() || std::abs(2.0 * q(2)) > max_curvature) continue;
-        double votes = 0.0, cost = 0.0;
-        int count = 0;
-        for (std::size_t m = 0; m < n; ++m) {
-          const Eigen::Vector2d& p = r[m];
-          const double e = std::abs(p.y() - poly2(q, p.x()));
-          if (e <= limit[m]) {
-            votes += vote[m];
-            cost += e;
-            ++count;
-          }
-        }
-        any.offer(votes, cost, count, q);
-        if (prior && prior->admits(q)) with_prior.offer(votes, cost, count, q);
-      }
-    }
-  }
-  double total_votes = 0.0;
-  for (double v : vote) total_votes += v;
-  auto inlier = [&](const Eigen::Vector3d& q, std::size_t i) {
-    return std::abs(r[i].y() - poly2(q, r[i].x())) <= limit[i];
-  };
+  const ConsensusPoints c = consensus_points(pts, robot, gate, length);
+  const QuadraticSearch found = search_quadratics(c, max_curvature, prior);
   // No clear consensus: with a prior, try without it, unless the best
   // quadratic then jumps far off it and the jump is still held back; else
   // leave it to the fit.
-  bool use_prior = prior && 2.0 * with_prior.votes >= total_votes;
+  bool use_prior = prior && 2.0 * found.with_prior.votes >= c.total_votes;
   if (prior && !use_prior && prior->jump_distance > 0.0 &&
-      prior->offset(any.q) > prior->jump_distance) {
-    // Held by a quadratic whose points all lie behind the robot, the scan
-    // would be past the structure's end anyway: the jump is taken. (Holding
-    // it too, invalid rather than on the weeds, was worse on fresh seeds:
-    // rows-straight seed 31 5.4 -> 10.5 cm.)
-    bool reaches = false;
-    for (std::size_t i = 0; i < n && !reaches; ++i)
-      reaches = r[i].x() >= 0.0 && inlier(with_prior.q, i);
-    use_prior =
-        prior->hold_allowed && with_prior.count >= std::max(3, prior->min_points) && reaches;
+      prior->offset(found.any.q) > prior->jump_distance) {
+    use_prior = holds_jump(c, found.with_prior, *prior);
     if (jump) *jump = use_prior ? Jump::Held : Jump::Taken;
   }
-  const Best* best = use_prior ? &with_prior : &any;
-  if (!use_prior && 2.0 * best->votes < total_votes) return pts;
+  const BestQuadratic& best = use_prior ? found.with_prior : found.any;
+  if (!use_prior && 2.0 * best.votes < c.total_votes) return pts;
   std::vector<Eigen::Vector2d> out;
   for (std::size_t i = 0; i < n; ++i) {
-    if (inlier(best->q, i)) out.push_back(pts[i]);
+    if (c.inlier(best.q, i)) out.push_back(pts[i]);
   }
   return out;
 }
