@@ -237,6 +237,26 @@ struct ScannerRig {
   std::mt19937_64 rng{7};
 };
 
+// The base driven along +x at 1 m/s from x0 (stamp 0 there), one scan per
+// LiDAR period, following the row on the left at y_d = -1.5.
+struct DriveAlongX {
+  ScannerRig& rig;
+  ep::EdgeTracker& tracker;
+  double x0 = 0.0;
+  int step = 0;  // scans so far
+  // Scans on up to and including x_end; the last estimate.
+  ep::EdgeEstimate to(double x_end) {
+    ep::EdgeEstimate e;
+    for (; step / rig.lidar.rate_hz <= x_end - x0 + 1e-9; ++step) {
+      const double t = step / rig.lidar.rate_hz;
+      const ed::Pose3 base{x0 + t, 0.0, 0.0, 0.0, 0.0, 0.0};
+      const auto points = rig.scan(base);
+      e = tracker.process({t, &points, base, ec::Side::Left, -1.5});
+    }
+    return e;
+  }
+};
+
 struct RowEndRun {
   double valid_past_end = 0.0;
   double valid_fraction = 0.0;
@@ -356,15 +376,8 @@ TEST(EdgeTracker, AFewTrunksAheadAreNotExtrapolatedBackToTheRobot) {
     for (double x : trunks) add_trunk(world, x, 1.5, 0.2);
     ScannerRig rig(world);
     ep::EdgeTracker tracker(config, rig.mount, false);
-    ep::EdgeEstimate e;
-    // Driving up at 1 m/s: one viewpoint fills too few map columns of a trunk.
-    for (int i = 0; i <= 5 * static_cast<int>(rig.lidar.rate_hz); ++i) {
-      const double t = i / rig.lidar.rate_hz;
-      const ed::Pose3 base{trunks.front() - 7.5 + t, 0.0, 0.0, 0.0, 0.0, 0.0};
-      const auto points = rig.scan(base);
-      e = tracker.process({t, &points, base, ec::Side::Left, -1.5});
-    }
-    return e;  // 2.5 m before the first trunk
+    // Driving up: one viewpoint fills too few map columns of a trunk.
+    return DriveAlongX{rig, tracker, trunks.front() - 7.5}.to(trunks.front() - 2.5);
   };
   const std::vector<double> few{10.0, 11.5, 13.0};
   std::vector<double> row;
@@ -391,25 +404,15 @@ TEST(EdgeTracker, TheBackMarginHoldsBeyondTheExtendedEdge) {
   for (double x = 10.0; x <= 16.0; x += 2.0) add_trunk(world, x, 1.5, 0.2);
   ScannerRig rig(world);
   ep::EdgeTracker tracker(ep::TrackerConfig{}, rig.mount, false);
-  int step = 0;  // scans so far, at 1 m/s from x = 0
-  auto drive_to = [&](double x_end) {
-    ep::EdgeEstimate e;
-    for (; step / rig.lidar.rate_hz <= x_end + 1e-9; ++step) {
-      const double t = step / rig.lidar.rate_hz;
-      const ed::Pose3 base{t, 0.0, 0.0, 0.0, 0.0, 0.0};
-      const auto points = rig.scan(base);
-      e = tracker.process({t, &points, base, ec::Side::Left, -1.5});
-    }
-    return e;
-  };
-  const ep::EdgeEstimate far = drive_to(5.5);  // 4.5 m before the first trunk
+  DriveAlongX drive{rig, tracker};
+  const ep::EdgeEstimate far = drive.to(5.5);  // 4.5 m before the first trunk
   EXPECT_FALSE(far.valid) << "y " << far.state.y;
   EXPECT_EQ(far.status, "structure not reached yet");
   // 3.3 m before it the robot is still behind Γ's extension, and valid; s
   // advances with the travel there too (it used to wait for the extension).
-  const ep::EdgeEstimate behind = drive_to(6.7);
+  const ep::EdgeEstimate behind = drive.to(6.7);
   EXPECT_TRUE(behind.valid) << behind.status;
-  const ep::EdgeEstimate near = drive_to(7.5);  // 2.5 m before it
+  const ep::EdgeEstimate near = drive.to(7.5);  // 2.5 m before it
   EXPECT_TRUE(near.valid) << near.status;
   EXPECT_NEAR(near.state.y, -1.5, 0.03);
   EXPECT_NEAR(near.state.s - behind.state.s, 0.8, 0.05);
