@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
+#include <optional>
 
 #include <spdlog/spdlog.h>
 
@@ -55,9 +56,49 @@ void snapshot(const std::string& file, const EdgeEstimate& e, const data::Pose3&
 }
 
 struct MethodRun {
-  Method method;
+  Method method = Method::EdgeTrack;
   std::vector<EdgeEstimate> estimates;
+  Percentiles time{};          // ms per scan, in memory, one thread
+  std::optional<Score> score;  // with ground truth only
 };
+
+// Where the report's files go: DIR/ with --report DIR, else next to the CSV
+// and named after it (runs writing a.csv and b.csv into one directory keep
+// a report each).
+std::string output_prefix(const Options& o) {
+  const std::string dir = o.report.empty() ? fs::path(o.out).parent_path().string() : o.report;
+  if (!dir.empty()) fs::create_directories(dir);
+  return (dir.empty() ? "" : dir + "/") +
+         (o.report.empty() ? fs::path(o.out).stem().string() + "_" : "");
+}
+
+// One row per method, for scripts: the report's figures and the timing,
+// accuracy fields empty without ground truth (never a made-up number).
+void write_summary(const std::string& file, const std::vector<MethodRun>& runs) {
+  std::ofstream os(file);
+  if (!os) throw std::runtime_error("cannot write " + file);
+  os << "method,scans,valid_scans,scored,valid_pct,y_rms_cm,y_max_cm,theta_rms_deg,c_rms_per_m,"
+        "past_end_m,past_end_at_data_end,time_median_ms,time_p95_ms,time_p99_ms\n";
+  for (const auto& r : runs) {
+    std::size_t valid = 0;
+    for (const auto& e : r.estimates) valid += e.valid;
+    os << to_string(r.method) << ',' << r.estimates.size() << ',' << valid << ',';
+    if (r.score) {
+      const Score& s = *r.score;
+      os << fmt::format("{},{:.2f},{:.2f},{:.2f},{:.3f},{:.4f},", s.scored, 100 * s.valid_fraction,
+                        100 * s.rms_y, 100 * s.max_y, control::rad2deg(s.rms_theta),
+                        s.rms_curvature);
+      // Still valid where the data ends: past_end_m is then only a lower bound.
+      os << (s.row_end.found ? fmt::format("{:.2f},{}", s.row_end.valid_past_end,
+                                           s.row_end.valid_at_data_end ? 1 : 0)
+                             : std::string(","));
+    } else {
+      os << ",,,,,,,";
+    }
+    os << fmt::format(",{:.3f},{:.3f},{:.3f}\n", r.time.median, r.time.p95, r.time.p99);
+  }
+  if (!os) throw std::runtime_error("error while writing " + file);
+}
 
 void write_csv(const std::string& file, const std::vector<EdgeEstimate>& est) {
   std::ofstream os(file);
@@ -78,13 +119,7 @@ void write_csv(const std::string& file, const std::vector<EdgeEstimate>& est) {
 
 // Estimates, side by side with the truth (the truth is read only here).
 void write_report(const Options& o, const data::Dataset& d, const std::vector<MethodRun>& runs) {
-  // Next to the CSV, the files carry its name: runs writing a.csv and b.csv
-  // into one directory keep a report each.
-  const std::string dir = o.report.empty() ? fs::path(o.out).parent_path().string() : o.report;
-  if (!dir.empty()) fs::create_directories(dir);
-  const std::string prefix = (dir.empty() ? "" : dir + "/") +
-                             (o.report.empty() ? fs::path(o.out).stem().string() + "_" : "");
-  const auto travel = travel_distance(d);
+  const std::string prefix = output_prefix(o);
   std::ofstream md(prefix + "report.md");
   md << "# scan2edge accuracy: " << d.dir << "\n\nScans after the first " << o.skip
      << " m of true travel where a structure exists; RMS over valid scans.\n\n"
@@ -96,7 +131,7 @@ void write_report(const Options& o, const data::Dataset& d, const std::vector<Me
   const char* colours[] = {"blue", "orange", "green"};
   int k = 0;
   for (const auto& r : runs) {
-    const Score s = score(r.estimates, d.groundtruth, travel, o.skip);
+    const Score& s = *r.score;
     const std::string past_end = format_past_end(s.row_end);
     spdlog::info("{:>9}: scored {:4}  valid {:6.2f} %  y RMS {:6.2f} cm  max {:6.2f} cm  theta RMS {:5.2f} deg  "
                  "c RMS {:.4f} 1/m{}",
@@ -150,7 +185,8 @@ void run(Options o) {
     perception::TrackerConfig c = config;
     c.method = m;
     perception::EdgeTracker tracker(c, d.meta.sensor_pose, is_3d);
-    MethodRun r{m, {}};
+    MethodRun r;
+    r.method = m;
     r.estimates.reserve(d.size());
     Progress progress(std::string("scan2edge ") + to_string(m), d.size());
     std::vector<double> total, t_map, t_cluster, t_model, t_select, t_fit, t_ground;
@@ -174,6 +210,7 @@ void run(Options o) {
     }
     progress.finish();
     const Percentiles p = percentiles(total);
+    r.time = p;
     std::size_t valid = 0;
     std::map<std::string, std::size_t> reasons;
     for (const auto& e : r.estimates) {
@@ -193,7 +230,14 @@ void run(Options o) {
   if (out.has_parent_path()) fs::create_directories(out.parent_path());
   write_csv(o.out, runs.front().estimates);
   spdlog::info("wrote {} ({} rows, method {})", o.out, d.size(), to_string(runs.front().method));
-  if (!d.groundtruth.empty()) write_report(o, d, runs);
+  if (!d.groundtruth.empty()) {
+    const auto travel = travel_distance(d);
+    for (auto& r : runs) r.score = score(r.estimates, d.groundtruth, travel, o.skip);
+    write_report(o, d, runs);
+  }
+  const std::string summary = output_prefix(o) + "summary.csv";
+  write_summary(summary, runs);
+  spdlog::info("summary: {}", summary);
 }
 
 }  // namespace
@@ -212,10 +256,12 @@ void register_scan2edge(CLI::App& app) {
   cmd->add_option("--method", o->method, "edgetrack | poly2 | line | all (the CSV then holds edgetrack's rows)")
       ->check(CLI::IsMember({"edgetrack", "poly2", "line", "all"}))
       ->capture_default_str();
-  cmd->add_option(
-      "--report", o->report,
-      "Report directory: DIR/report.md, DIR/error_y.png (default: next to the CSV, named after it: "
-      "FILE_report.md, FILE_error_y.png)");
+  cmd->add_option("--report", o->report,
+                  "Report directory: DIR/report.md, DIR/error_y.png and DIR/summary.csv\n"
+                  "(default: next to the CSV, named after it: FILE_report.md, FILE_error_y.png,\n"
+                  "FILE_summary.csv). summary.csv: one row per method (scans, valid scans, the\n"
+                  "report's figures, per-scan time median/p95/p99 in ms), written with or without\n"
+                  "ground truth (accuracy fields then empty)");
   cmd->add_option("--snapshot-every", o->snapshot_every, "Write a bird's-eye PNG of every K-th scan's estimate");
   cmd->add_option("--snapshot-dir", o->snapshot_dir, "Where the snapshots go (default: next to the CSV)");
   cmd->add_option("--skip", o->skip, "Metres of true travel not scored at the start")->capture_default_str();

@@ -64,14 +64,20 @@ done
 echo "scan2edge --method $method${config:+ --config $config} on ${#names[@]} datasets ($jobs at a time) ..." >&2
 for n in "${names[@]}"; do
   wait_for_slot
-  ( "$bin" scan2edge "$work/data/$n" --out "$out/$n.csv" --method "$method" ${config:+--config "$config"} 2>&1 |
-      sed 's/.*\] //' | grep "scored" | sed "s/^/$n /" > "$out/$n.txt" ) &
+  rm -f "$out/${n}_summary.csv"  # a stale one would pass for this run's
+  "$bin" scan2edge "$work/data/$n" --out "$out/$n.csv" --method "$method" ${config:+--config "$config"} \
+    >"$out/$n.log" 2>&1 &
 done
 wait
 echo "| dataset | valid % | y RMS [cm] | y max [cm] | θ̃ RMS [deg] |"
 echo "|---|---|---|---|---|"
-for n in "${names[@]}"; do cat "$out/$n.txt"; done | awk '
-  NF < 17 { printf "| %s | (no score) | | | |\n", $1; next }
-  { printf "| %s | %s | %s | %s | %s |\n", $1, $6, $10, $13, $17; v += $6; y += $10; m += $13; t += $17; k++ }
+# scan2edge's summary: one header and one row per method (here one).
+for n in "${names[@]}"; do
+  f="$out/${n}_summary.csv"
+  [ -f "$f" ] || { echo "scan2edge failed for $n: $out/$n.log" >&2; exit 1; }
+  tail -n +2 "$f" | sed "s/^/$n,/"
+done | awk -F, '
+  $6 == "" { printf "| %s | (no score) | | | |\n", $1; next }
+  { printf "| %s | %s | %s | %s | %.2f |\n", $1, $6, $7, $8, $9; v += $6; y += $7; m += $8; t += $9; k++ }
   END { if (k) printf "| **mean of %d** | %.2f | %.3f | %.2f | %.3f |\n", k, v / k, y / k, m / k, t / k }'
 echo "per-scan CSVs and reports: $out" >&2

@@ -12,10 +12,12 @@ echo "| scenario | method | valid % | y RMS [cm] | θ̃ RMS [deg] | c RMS [1/m] 
 echo "|---|---|---|---|---|---|---|---|"
 for dir in "$work"/suite/*/; do
   name=$(basename "$dir")
-  "$bin" scan2edge "$dir" --out "$work/out/$name/out.csv" --method all 2>&1 | sed 's/.*\] //' |
-    awk -v name="$name" '
-      /per-scan time/ { m=$1; sub(":", "", m); t[m]=sprintf("%.1f / %.1f", $(NF-7), $(NF-4)) }
-      /scored/ { m=$1; sub(":", "", m);
-                 printf "| %s | %s | %s | %s | %s | %s | %s | %s |\n", (m=="edgetrack" ? name : ""), m, $5, $9, $16, $20,
-                        (NF >= 23 ? $23 : "—"), t[m] }'
+  rm -f "$work/out/$name/out_summary.csv"
+  "$bin" scan2edge "$dir" --out "$work/out/$name/out.csv" --method all >"$work/out/$name.log" 2>&1 ||
+    { echo "scan2edge failed on $name: $work/out/$name.log" >&2; exit 1; }
+  # scan2edge's summary: one row per method (edgetrack first).
+  tail -n +2 "$work/out/$name/out_summary.csv" | awk -F, -v name="$name" '{
+    past = $10 == "" ? "—" : ($11 == 1 ? ">" : "") $10
+    printf "| %s | %s | %s | %s | %.2f | %s | %s | %.1f / %.1f |\n", (NR == 1 ? name : ""), $1, $5, $6, $8, $9,
+           past, $12, $13 }'
 done

@@ -172,6 +172,101 @@ TEST(Cli, Scan2EdgeNeverReadsTheGroundTruth) {
   fs::remove_all(dir);
 }
 
+// The summary is what scripts read (scripts/heldout.sh,
+// scripts/perception_suite.sh): it must hold the report's figures, one row
+// per method in run order, and leave accuracy empty without ground truth.
+TEST(Cli, Scan2EdgeSummaryHoldsTheReportsFiguresPerMethod) {
+  const fs::path dir = temp_dir("s2e_summary");
+  const fs::path d = dir / "data";
+  ASSERT_EQ(run("generate --world rows-arc --length 10 --seed 3 --out " + d.string()).code, 0);
+  const Result a =
+      run("scan2edge " + d.string() + " --method all --out " + (dir / "a.csv").string());
+  ASSERT_EQ(a.code, 0) << a.output;
+  auto rows_of = [](const fs::path& file) {
+    std::vector<std::vector<std::string>> rows;
+    std::ifstream in(file);
+    for (std::string line; std::getline(in, line);) {
+      std::vector<std::string> cells;
+      std::stringstream ls(line);
+      for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
+      if (!line.empty() && line.back() == ',') cells.emplace_back();
+      rows.push_back(cells);
+    }
+    return rows;
+  };
+  const auto summary = rows_of(dir / "a_summary.csv");
+  ASSERT_EQ(summary.size(), 4u);
+  const std::vector<std::string> header = {"method",
+                                           "scans",
+                                           "valid_scans",
+                                           "scored",
+                                           "valid_pct",
+                                           "y_rms_cm",
+                                           "y_max_cm",
+                                           "theta_rms_deg",
+                                           "c_rms_per_m",
+                                           "past_end_m",
+                                           "past_end_at_data_end",
+                                           "time_median_ms",
+                                           "time_p95_ms",
+                                           "time_p99_ms"};
+  EXPECT_EQ(summary[0], header);
+  // The report's table rows: | method | scored | valid % | y RMS | y max | θ RMS | c RMS | past end
+  // |
+  std::vector<std::vector<std::string>> report;
+  std::stringstream md(slurp(dir / "a_report.md"));
+  for (std::string line; std::getline(md, line);) {
+    for (const char* m : {"| edgetrack |", "| poly2 |", "| line |"}) {
+      if (line.rfind(m, 0) != 0) continue;
+      std::vector<std::string> cells;
+      std::stringstream ls(line.substr(2));
+      for (std::string c; std::getline(ls, c, '|');) {
+        const auto first = c.find_first_not_of(' '), last = c.find_last_not_of(' ');
+        cells.push_back(first == std::string::npos ? "" : c.substr(first, last - first + 1));
+      }
+      report.push_back(cells);
+    }
+  }
+  ASSERT_EQ(report.size(), 3u);
+  const auto csv = rows_of(dir / "a.csv");  // stamp,valid,...: invalid rows have empty fields
+  ASSERT_GT(csv.size(), 1u);
+  const std::size_t scans = csv.size() - 1;
+  const auto valid_rows = static_cast<std::size_t>(
+      std::count_if(csv.begin() + 1, csv.end(), [](const auto& r) { return r.at(1) == "1"; }));
+  const char* methods[] = {"edgetrack", "poly2", "line"};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const auto& row = summary[k + 1];
+    ASSERT_EQ(row.size(), header.size());
+    EXPECT_EQ(row[0], methods[k]);
+    EXPECT_EQ(row[0], report[k][0]);
+    EXPECT_EQ(std::stoul(row[1]), scans);
+    for (std::size_t c = 3; c <= 8; ++c) EXPECT_EQ(row[c], report[k][c - 2]) << header[c];
+    EXPECT_EQ(row[9], "");  // no row end in an arc
+    EXPECT_GT(std::stod(row[11]), 0.0);
+    EXPECT_LE(std::stod(row[11]), std::stod(row[12]));
+    EXPECT_LE(std::stod(row[12]), std::stod(row[13]));
+  }
+  EXPECT_EQ(std::stoul(summary[1][2]), valid_rows);  // the CSV holds edgetrack's rows
+  EXPECT_LT(std::stod(summary[1][5]), 5.0);          // and a sane y RMS (cm) on a 10 m arc
+
+  // Without ground truth: counts and timing, accuracy fields empty.
+  const fs::path bare = dir / "bare";
+  fs::create_directories(bare);
+  fs::copy(d / "scans", bare / "scans");
+  fs::copy(d / "meta.yaml", bare / "meta.yaml");
+  fs::copy(d / "poses.csv", bare / "poses.csv");
+  ASSERT_EQ(run("scan2edge " + bare.string() + " --out " + (dir / "b.csv").string()).code, 0);
+  const auto plain = rows_of(dir / "b_summary.csv");
+  ASSERT_EQ(plain.size(), 2u);
+  ASSERT_EQ(plain[1].size(), header.size());
+  EXPECT_EQ(plain[1][0], "edgetrack");
+  EXPECT_EQ(plain[1][2], summary[1][2]);
+  for (std::size_t c = 3; c <= 10; ++c) EXPECT_EQ(plain[1][c], "") << header[c];
+  EXPECT_GT(std::stod(plain[1][11]), 0.0);
+  EXPECT_FALSE(fs::exists(dir / "b_report.md"));
+  fs::remove_all(dir);
+}
+
 TEST(Cli, Scan2EdgeRejectsABrokenDatasetClearly) {
   const fs::path dir = temp_dir("s2e_bad");
   fs::create_directories(dir / "scans");
