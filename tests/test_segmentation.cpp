@@ -291,3 +291,50 @@ TEST(Models, WeedMergedIntoACanopyRingDoesNotPullItsCentre) {
   pts.resize(110);
   EXPECT_LT((ep::fit_structure(pts, sensor, robust).centre - ep::fit_structure(pts, sensor, plain).centre).norm(), 0.01);
 }
+
+// A dense canopy disc (radius 0.7 m at the scan plane) seen by a robot
+// driving past 1.5 m from its rim: every beam enters the canopy and stops a
+// random depth inside (mean free path 0.25 m), so the hits are a crescent
+// on the robot's side, thicker than the rim. A circle through the crescent
+// comes out too small and too near the robot (foliage-2d's canopies: radius
+// 0.55 m for 0.69, centres 8-11 cm towards the robot); through the
+// outermost hit of each 20-degree sector, the rim, it does not.
+TEST(Models, CanopyCircleIsFittedThroughItsRimNotTheCrescentOfHits) {
+  std::mt19937 rng(5);
+  std::exponential_distribution<double> depth(1.0 / 0.25);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  const Eigen::Vector2d c(5.0, 2.2);
+  const double radius = 0.7;
+  std::vector<Eigen::Vector2d> pts;
+  for (double sx = -1.0; sx <= 11.0; sx += 0.25) {  // the robot's path along y = 0
+    const Eigen::Vector2d sensor(sx, 0.0);
+    const Eigen::Vector2d to = c - sensor;
+    const double half = std::asin(radius / to.norm()), base = std::atan2(to.y(), to.x());
+    for (double a = base - half; a <= base + half; a += 0.01) {
+      const Eigen::Vector2d dir(std::cos(a), std::sin(a));
+      // Entry and exit of the ray through the disc.
+      const double along = to.dot(dir), off2 = to.squaredNorm() - along * along;
+      if (off2 >= radius * radius) continue;
+      const double chord = std::sqrt(radius * radius - off2);
+      const double d = std::min(depth(rng), 2.0 * chord);
+      pts.push_back(sensor + (along - chord + d + noise(rng)) * dir);
+    }
+  }
+  ASSERT_GT(pts.size(), 500u);
+  const Eigen::Vector2d sensor(5.0, 0.0);
+  ep::ModelConfig crescent, rim;
+  crescent.canopy_envelope_bin_deg = 0.0;
+  rim.canopy_envelope_bin_deg = 20.0;
+  rim.canopy_envelope_min_radius = 0.3;  // the crescent's first circle (0.56 m) is larger
+  const auto before = ep::fit_structure(pts, sensor, crescent);
+  ASSERT_EQ(before.kind, ep::StructureModel::Kind::Trunk);
+  ASSERT_FALSE(before.circle_fitted);
+  // The bias this test is about: 3.6 cm towards the robot.
+  EXPECT_GT(c.y() - before.centre.y(), 0.025);
+  EXPECT_LT(before.radius, 0.62);
+  const auto m = ep::fit_structure(pts, sensor, rim);
+  ASSERT_EQ(m.kind, ep::StructureModel::Kind::Trunk);
+  EXPECT_FALSE(m.circle_fitted);
+  EXPECT_LT((m.centre - c).norm(), 0.01);
+  EXPECT_NEAR(m.radius, radius, 0.03);
+}

@@ -354,6 +354,16 @@ TEST(ImplausibleEdge, BackwardsWrongSideOrTooSharpAreNamed) {
 // last step between one and two spacings, off both, does not extend the
 // structure. Measured: valid 4.2 m past the last trunk without the rule,
 // under 0.6 m with it.
+// The canopy rim is a 2D scan's: a 3D band stacks canopy sections of
+// different radii (arc-3d 5.71 -> 12.43 cm with it), so a 3D tracker turns
+// it off whatever the configuration says.
+TEST(EdgeTracker, TheCanopyRimIsForTwoDimensionalScansOnly) {
+  ep::TrackerConfig config;
+  config.model.canopy_envelope_bin_deg = 20.0;
+  EXPECT_DOUBLE_EQ(ep::EdgeTracker(config, {}, false).config().model.canopy_envelope_bin_deg, 20.0);
+  EXPECT_DOUBLE_EQ(ep::EdgeTracker(config, {}, true).config().model.canopy_envelope_bin_deg, 0.0);
+}
+
 TEST(EdgeTracker, AnObjectAStepAndAHalfPastTheLastTrunkDoesNotExtendTheRow) {
   ep::TrackerConfig off;
   off.validity.end_step_tolerance = 0.0;

@@ -138,5 +138,12 @@ TEST(TrackerConfig, ErrorsNameTheField) {
   EXPECT_THAT(error_of("accumulate: maybe\n"), HasSubstr("p.yaml:1: accumulate: expected true or false"));
   EXPECT_THAT(error_of("cluster: {min_points: 1e12}\n"), HasSubstr("cluster.min_points: out of the integer range"));
   EXPECT_THAT(error_of("model: {canopy_robust_max_radius: 0}\n"), HasSubstr("model.canopy_robust_max_radius"));
+  EXPECT_THAT(error_of("model: {canopy_envelope_bin_deg: 0.001}\n"),
+              HasSubstr("model.canopy_envelope_bin_deg"));
+  EXPECT_THAT(error_of("model: {canopy_envelope_bin_deg: 90}\n"),
+              HasSubstr("model.canopy_envelope_bin_deg"));
+  EXPECT_THAT(error_of("model: {canopy_envelope_min_radius: .nan}\n"),
+              HasSubstr("model.canopy_envelope_min_radius"));
+  EXPECT_EQ(error_of("model: {canopy_envelope_bin_deg: 0}\n"), "");
   EXPECT_EQ(error_of(""), "");
 }

@@ -105,6 +105,8 @@ constexpr Key<Model> kModelKeys[] = {
     {"circle_threshold", &Model::circle_threshold},
     {"canopy_robust_iterations", &Model::canopy_robust_iterations},
     {"canopy_robust_max_radius", &Model::canopy_robust_max_radius},
+    {"canopy_envelope_bin_deg", &Model::canopy_envelope_bin_deg},
+    {"canopy_envelope_min_radius", &Model::canopy_envelope_min_radius},
     {"line_threshold", &Model::line_threshold},
     {"segment_sample", &Model::segment_sample},
     {"split_max_segments", &Model::split_max_segments},
@@ -229,6 +231,12 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
             "must be >= 0 (0: plain Kasa)");
     require(r, m, "model.canopy_robust_max_radius", c.model.canopy_robust_max_radius > 0.0,
             "must be > 0 m");
+    const double rim = c.model.canopy_envelope_bin_deg;
+    require(
+        r, m, "model.canopy_envelope_bin_deg", rim == 0.0 || (rim >= 1.0 && rim <= 72.0),
+        "must be 0 (off) or in [1, 72] deg (wider leaves fewer than the 5 sectors a circle needs)");
+    require(r, m, "model.canopy_envelope_min_radius", c.model.canopy_envelope_min_radius >= 0.0,
+            "must be >= 0 m");
     require(r, m, "model.segment_sample", c.model.segment_sample > 0.0, "must be > 0");
     require(r, m, "model.split_max_segments", c.model.split_max_segments >= 0,
             "must be >= 0 (0: no split)");

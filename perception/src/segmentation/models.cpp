@@ -310,6 +310,43 @@ std::vector<Face> split_faces(const std::vector<Eigen::Vector2d>& cluster, const
   return faces;
 }
 
+// Kasa's circle through the canopy's rim: the outermost point (from
+// `centre`) of each `bin_deg` sector, refitted about the new centre once
+// more. A uniform outward bias of the outermost points (range noise) only
+// inflates the radius; the centre stays. false (centre, radius untouched):
+// fewer than 5 sectors hold points, or a fit failed.
+bool rim_circle(const std::vector<Eigen::Vector2d>& pts, double bin_deg, Eigen::Vector2d& centre,
+                double& radius) {
+  // At most 3600 sectors: a tiny width must not allocate without bound.
+  const int sectors = static_cast<int>(std::clamp(std::ceil(360.0 / bin_deg), 1.0, 3600.0));
+  std::vector<int> outermost(static_cast<std::size_t>(sectors));
+  std::vector<double> reach(static_cast<std::size_t>(sectors));
+  std::vector<Eigen::Vector2d> rim;
+  Eigen::Vector2d c = centre;
+  double r = radius;
+  for (int round = 0; round < 2; ++round) {
+    std::fill(outermost.begin(), outermost.end(), -1);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const Eigen::Vector2d v = pts[i] - c;
+      const double turn = (std::atan2(v.y(), v.x()) + M_PI) / (2.0 * M_PI);  // [0, 1]
+      const auto k =
+          static_cast<std::size_t>(std::clamp(static_cast<int>(turn * sectors), 0, sectors - 1));
+      if (outermost[k] < 0 || v.norm() > reach[k]) {
+        outermost[k] = static_cast<int>(i);
+        reach[k] = v.norm();
+      }
+    }
+    rim.clear();
+    for (int i : outermost) {
+      if (i >= 0) rim.push_back(pts[static_cast<std::size_t>(i)]);
+    }
+    if (rim.size() < 5 || !kasa_circle(rim, c, r)) return false;
+  }
+  centre = c;
+  radius = r;
+  return true;
+}
+
 // sp: spread(cluster), cluster not empty.
 StructureModel fit_with_spread(const std::vector<Eigen::Vector2d>& cluster, const Spread& sp,
                                const Eigen::Vector2d& sensor, const ModelConfig& config) {
@@ -346,7 +383,15 @@ StructureModel fit_with_spread(const std::vector<Eigen::Vector2d>& cluster, cons
                                    m.radius <= config.canopy_radius_max && behind(kc) &&
                                    (kc - mean).norm() <= m.radius + 0.05) {
       // The near arc of a canopy grazed by the scan plane: its centre is the
-      // trunk's (a canopy is centred on its trunk).
+      // trunk's (a canopy is centred on its trunk), best seen on its rim.
+      Eigen::Vector2d rim_c = kc;
+      double rim_r = m.radius;
+      if (config.canopy_envelope_bin_deg > 0.0 && m.radius >= config.canopy_envelope_min_radius &&
+          rim_circle(cluster, config.canopy_envelope_bin_deg, rim_c, rim_r) &&
+          rim_r <= config.canopy_radius_max && behind(rim_c)) {
+        kc = rim_c;
+        m.radius = rim_r;
+      }
       m.centre = kc;
       Eigen::Vector2d rc;
       double rr = 0.0;

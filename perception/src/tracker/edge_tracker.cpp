@@ -335,6 +335,9 @@ EdgeTracker::EdgeTracker(const TrackerConfig& config, const data::Pose3& sensor_
   if (sensor_3d_) {
     config_.map.resolution = config_.resolution_3d;
     config_.map.columns = config_.columns_3d;
+    // The band stacks canopy sections of different radii: their outer rim
+    // is the widest section's, not a circle (arc-3d 5.71 -> 12.43 cm with it).
+    config_.model.canopy_envelope_bin_deg = 0.0;
   }
   map_ = fusion::LocalMap(config_.map);
 }

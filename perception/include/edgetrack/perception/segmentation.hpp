@@ -87,6 +87,22 @@ struct ModelConfig {
   // (scurve-2d y RMS 4.97 -> 6.39 cm; docs/perception.md).
   int canopy_robust_iterations = 0;
   double canopy_robust_max_radius = 0.3;  // m: larger blobs (dense foliage, one-sided arcs) keep plain Kasa
+  // deg; > 0: the canopy circle is refitted (Kasa) through the outermost
+  // point of each sector of this width around the first centre, twice:
+  // beams enter a canopy before they hit, so a blob of hits is a crescent
+  // thicker than the canopy's rim, and a circle through all of it comes out
+  // too small and too near the sensor (foliage-2d: radius 0.55 m for 0.69,
+  // centres 8-11 cm towards the robot beside it; through the rim 0.68 m,
+  // 6-7 cm). 2D sensors only: a 3D band stacks canopy sections of different
+  // radii (EdgeTracker turns it off there). 0, the default: 20 helped most
+  // 2D rows (suite 2.05 -> 1.89 cm, 101 of 158 datasets better, 29 worse)
+  // but moved ring centres by ~1 cm, which flipped near ties of the
+  // consensus towards weeds (rows-end seed 2: valid 0.61 -> 2.54 m past the
+  // last tree; docs/perception.md, "Session 15").
+  double canopy_envelope_bin_deg = 0.0;
+  // m: only blobs whose first circle is at least this large (0.3: dense
+  // canopies, not a thin canopy's 0.2 m ring round its trunk).
+  double canopy_envelope_min_radius = 0.0;
   double line_threshold = 0.05;     // m, line inlier distance
   double segment_sample = 0.15;     // m between edge points along a segment
   // Corners. A cluster longer than trunk_max_extent and too thick for one
