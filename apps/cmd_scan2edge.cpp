@@ -85,9 +85,12 @@ void write_summary(const std::string& file, const std::vector<MethodRun>& runs) 
     os << to_string(r.method) << ',' << r.estimates.size() << ',' << valid << ',';
     if (r.score) {
       const Score& s = *r.score;
-      os << fmt::format("{},{:.2f},{:.2f},{:.2f},{:.3f},{:.4f},", s.scored, 100 * s.valid_fraction,
-                        100 * s.rms_y, 100 * s.max_y, control::rad2deg(s.rms_theta),
-                        s.rms_curvature);
+      // No scored scan: no valid fraction; no valid one: no error figures.
+      os << s.scored << ',' << (s.scored ? fmt::format("{:.2f}", 100 * s.valid_fraction) : "")
+         << ',';
+      os << (s.valid ? fmt::format("{:.2f},{:.2f},{:.3f},{:.4f},", 100 * s.rms_y, 100 * s.max_y,
+                                   control::rad2deg(s.rms_theta), s.rms_curvature)
+                     : std::string(",,,,"));
       // Still valid where the data ends: past_end_m is then only a lower bound.
       os << (s.row_end.found ? fmt::format("{:.2f},{}", s.row_end.valid_past_end,
                                            s.row_end.valid_at_data_end ? 1 : 0)
@@ -97,6 +100,7 @@ void write_summary(const std::string& file, const std::vector<MethodRun>& runs) 
     }
     os << fmt::format(",{:.3f},{:.3f},{:.3f}\n", r.time.median, r.time.p95, r.time.p99);
   }
+  os.close();  // flushes: a full disk shows here, not after the check
   if (!os) throw std::runtime_error("error while writing " + file);
 }
 
@@ -114,6 +118,7 @@ void write_csv(const std::string& file, const std::vector<EdgeEstimate>& est) {
       os << ",,,,\n";  // never a made-up number
     }
   }
+  os.close();
   if (!os) throw std::runtime_error("error while writing " + file);
 }
 
@@ -133,16 +138,24 @@ void write_report(const Options& o, const data::Dataset& d, const std::vector<Me
   for (const auto& r : runs) {
     const Score& s = *r.score;
     const std::string past_end = format_past_end(s.row_end);
-    spdlog::info("{:>9}: scored {:4}  valid {:6.2f} %  y RMS {:6.2f} cm  max {:6.2f} cm  theta RMS {:5.2f} deg  "
-                 "c RMS {:.4f} 1/m{}",
-                 to_string(r.method), s.scored, 100 * s.valid_fraction, 100 * s.rms_y, 100 * s.max_y,
-                 control::rad2deg(s.rms_theta), s.rms_curvature,
-                 s.row_end.found ? fmt::format("  valid {} m past the row end", past_end) : "");
-    char line[256];
-    std::snprintf(line, sizeof line, "| %s | %zu | %.2f | %.2f | %.2f | %.3f | %.4f | %s |\n", to_string(r.method),
-                  s.scored, 100 * s.valid_fraction, 100 * s.rms_y, 100 * s.max_y, control::rad2deg(s.rms_theta),
-                  s.rms_curvature, past_end.c_str());
-    md << line;
+    const std::string row_end =
+        s.row_end.found ? fmt::format("  valid {} m past the row end", past_end) : "";
+    if (s.valid) {
+      spdlog::info(
+          "{:>9}: scored {:4}  valid {:6.2f} %  y RMS {:6.2f} cm  max {:6.2f} cm  theta RMS "
+          "{:5.2f} deg  "
+          "c RMS {:.4f} 1/m{}",
+          to_string(r.method), s.scored, 100 * s.valid_fraction, 100 * s.rms_y, 100 * s.max_y,
+          control::rad2deg(s.rms_theta), s.rms_curvature, row_end);
+      md << fmt::format("| {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.3f} | {:.4f} | {} |\n",
+                        to_string(r.method), s.scored, 100 * s.valid_fraction, 100 * s.rms_y,
+                        100 * s.max_y, control::rad2deg(s.rms_theta), s.rms_curvature, past_end);
+    } else {  // no error to report, and no made-up zero
+      spdlog::info("{:>9}: scored {:4}  no valid scan among them{}", to_string(r.method), s.scored,
+                   row_end);
+      md << fmt::format("| {} | {} | {} | — | — | — | — | {} |\n", to_string(r.method), s.scored,
+                        s.scored ? fmt::format("{:.2f}", 100 * s.valid_fraction) : "—", past_end);
+    }
     std::vector<double> xs, ys;
     for (std::size_t i = 0; i < r.estimates.size() && i < d.groundtruth.size(); ++i) {
       const auto& t = d.groundtruth[i].state;

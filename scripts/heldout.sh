@@ -69,15 +69,20 @@ for n in "${names[@]}"; do
     >"$out/$n.log" 2>&1 &
 done
 wait
+# Every run must have left its summary before any table is printed: a
+# partial table would read as a result.
+for n in "${names[@]}"; do
+  [ -f "$out/${n}_summary.csv" ] || { echo "scan2edge failed for $n: $out/$n.log" >&2; exit 1; }
+done
 echo "| dataset | valid % | y RMS [cm] | y max [cm] | θ̃ RMS [deg] |"
 echo "|---|---|---|---|---|"
-# scan2edge's summary: one header and one row per method (here one).
+# scan2edge's summary: one header and one row per method (here one). A
+# dataset without a scored or a valid scan is listed, not averaged.
 for n in "${names[@]}"; do
-  f="$out/${n}_summary.csv"
-  [ -f "$f" ] || { echo "scan2edge failed for $n: $out/$n.log" >&2; exit 1; }
-  tail -n +2 "$f" | sed "s/^/$n,/"
+  tail -n +2 "$out/${n}_summary.csv" | sed "s/^/$n,/"
 done | awk -F, '
   $6 == "" { printf "| %s | (no score) | | | |\n", $1; next }
+  $7 == "" { printf "| %s | %s | (no valid scan) | | |\n", $1, $6; next }
   { printf "| %s | %s | %s | %s | %.2f |\n", $1, $6, $7, $8, $9; v += $6; y += $7; m += $8; t += $9; k++ }
   END { if (k) printf "| **mean of %d** | %.2f | %.3f | %.2f | %.3f |\n", k, v / k, y / k, m / k, t / k }'
 echo "per-scan CSVs and reports: $out" >&2

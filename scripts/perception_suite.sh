@@ -8,6 +8,7 @@ work=${1:-/tmp/edgetrack-suite}
 bin=./build/bin/edgetrack
 [ -x "$bin" ] || { echo "build first: ./scripts/build.sh" >&2; exit 1; }
 [ -d "$work/suite" ] || "$bin" generate --suite --out "$work/suite" >/dev/null
+mkdir -p "$work/out"
 echo "| scenario | method | valid % | y RMS [cm] | θ̃ RMS [deg] | c RMS [1/m] | past end [m] | median / p95 time [ms] |"
 echo "|---|---|---|---|---|---|---|---|"
 for dir in "$work"/suite/*/; do
@@ -16,8 +17,13 @@ for dir in "$work"/suite/*/; do
   "$bin" scan2edge "$dir" --out "$work/out/$name/out.csv" --method all >"$work/out/$name.log" 2>&1 ||
     { echo "scan2edge failed on $name: $work/out/$name.log" >&2; exit 1; }
   # scan2edge's summary: one row per method (edgetrack first).
-  tail -n +2 "$work/out/$name/out_summary.csv" | awk -F, -v name="$name" '{
-    past = $10 == "" ? "—" : ($11 == 1 ? ">" : "") $10
-    printf "| %s | %s | %s | %s | %.2f | %s | %s | %.1f / %.1f |\n", (NR == 1 ? name : ""), $1, $5, $6, $8, $9,
-           past, $12, $13 }'
+  # Empty fields (no scored or no valid scan) print as "—", never as 0.
+  tail -n +2 "$work/out/$name/out_summary.csv" | awk -F, -v name="$name" '
+    function f(v) { return v == "" ? "—" : v }
+    {
+      past = $10 == "" ? "—" : ($11 == 1 ? ">" : "") $10
+      theta = $8 == "" ? "—" : sprintf("%.2f", $8)
+      printf "| %s | %s | %s | %s | %s | %s | %s | %.1f / %.1f |\n", (NR == 1 ? name : ""), $1, f($5), f($6),
+             theta, f($9), past, $12, $13
+    }'
 done

@@ -264,6 +264,30 @@ TEST(Cli, Scan2EdgeSummaryHoldsTheReportsFiguresPerMethod) {
   for (std::size_t c = 3; c <= 10; ++c) EXPECT_EQ(plain[1][c], "") << header[c];
   EXPECT_GT(std::stod(plain[1][11]), 0.0);
   EXPECT_FALSE(fs::exists(dir / "b_report.md"));
+
+  // Nothing scored (all travel skipped): no valid fraction and no errors,
+  // not zeros, in the summary and in the report.
+  ASSERT_EQ(run("scan2edge " + d.string() + " --skip 1000 --out " + (dir / "c.csv").string()).code,
+            0);
+  const auto none = rows_of(dir / "c_summary.csv");
+  ASSERT_EQ(none.size(), 2u);
+  ASSERT_EQ(none[1].size(), header.size());
+  EXPECT_EQ(none[1][3], "0");
+  for (std::size_t c = 4; c <= 8; ++c) EXPECT_EQ(none[1][c], "") << header[c];
+  EXPECT_THAT(slurp(dir / "c_report.md"), HasSubstr("| edgetrack | 0 | — | — | — | — | — |"));
+
+  // A row end: the travel past it, and whether the estimate was still
+  // valid where the data ends, as the report gives them.
+  const fs::path end = dir / "end";
+  ASSERT_EQ(run("generate --world rows-end --length 10 --seed 4 --out " + end.string()).code, 0);
+  ASSERT_EQ(run("scan2edge " + end.string() + " --out " + (dir / "e.csv").string()).code, 0);
+  const auto ended = rows_of(dir / "e_summary.csv");
+  ASSERT_EQ(ended.size(), 2u);
+  ASSERT_EQ(ended[1].size(), header.size());
+  ASSERT_NE(ended[1][9], "") << "rows-end has a row end";
+  EXPECT_LT(std::stod(ended[1][9]), 1.0);  // the README's row-end target
+  EXPECT_EQ(ended[1][10], "0");            // invalid before the data ends
+  EXPECT_THAT(slurp(dir / "e_report.md"), HasSubstr(" | " + ended[1][9] + " |\n"));
   fs::remove_all(dir);
 }
 

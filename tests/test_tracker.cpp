@@ -350,10 +350,6 @@ TEST(ImplausibleEdge, BackwardsWrongSideOrTooSharpAreNamed) {
   EXPECT_NE(implausible_edge(at(-1.5, 0.0, nan), L, 0.0), nullptr);  // with no limit too
 }
 
-// validity.end_step_tolerance: where the points keep the row's rhythm, a
-// last step between one and two spacings, off both, does not extend the
-// structure. Measured: valid 4.2 m past the last trunk without the rule,
-// under 0.6 m with it.
 // The canopy rim is a 2D scan's: a 3D band stacks canopy sections of
 // different radii (arc-3d 5.71 -> 12.43 cm with it), so a 3D tracker turns
 // it off whatever the configuration says.
@@ -364,6 +360,10 @@ TEST(EdgeTracker, TheCanopyRimIsForTwoDimensionalScansOnly) {
   EXPECT_DOUBLE_EQ(ep::EdgeTracker(config, {}, true).config().model.canopy_envelope_bin_deg, 0.0);
 }
 
+// validity.end_step_tolerance: where the points keep the row's rhythm, a
+// last step between one and two spacings, off both, does not extend the
+// structure. Measured: valid 4.2 m past the last trunk without the rule,
+// under 0.6 m with it.
 TEST(EdgeTracker, AnObjectAStepAndAHalfPastTheLastTrunkDoesNotExtendTheRow) {
   ep::TrackerConfig off;
   off.validity.end_step_tolerance = 0.0;

@@ -232,9 +232,11 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
     require(r, m, "model.canopy_robust_max_radius", c.model.canopy_robust_max_radius > 0.0,
             "must be > 0 m");
     const double rim = c.model.canopy_envelope_bin_deg;
-    require(
-        r, m, "model.canopy_envelope_bin_deg", rim == 0.0 || (rim >= 1.0 && rim <= 72.0),
-        "must be 0 (off) or in [1, 72] deg (wider leaves fewer than the 5 sectors a circle needs)");
+    // A blob seen from one side fills about half a turn: wider than 36 deg
+    // leaves fewer than the 5 sectors a circle needs, and the knob would do
+    // nothing without a word.
+    require(r, m, "model.canopy_envelope_bin_deg", rim == 0.0 || (rim >= 1.0 && rim <= 36.0),
+            "must be 0 (off) or in [1, 36] deg");
     require(r, m, "model.canopy_envelope_min_radius", c.model.canopy_envelope_min_radius >= 0.0,
             "must be >= 0 m");
     require(r, m, "model.segment_sample", c.model.segment_sample > 0.0, "must be > 0");

@@ -388,7 +388,8 @@ StructureModel fit_with_spread(const std::vector<Eigen::Vector2d>& cluster, cons
       double rim_r = m.radius;
       if (config.canopy_envelope_bin_deg > 0.0 && m.radius >= config.canopy_envelope_min_radius &&
           rim_circle(cluster, config.canopy_envelope_bin_deg, rim_c, rim_r) &&
-          rim_r <= config.canopy_radius_max && behind(rim_c)) {
+          rim_r <= config.canopy_radius_max && behind(rim_c) &&
+          (rim_c - mean).norm() <= rim_r + 0.05) {
         kc = rim_c;
         m.radius = rim_r;
       }

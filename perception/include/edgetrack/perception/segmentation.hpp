@@ -88,7 +88,8 @@ struct ModelConfig {
   int canopy_robust_iterations = 0;
   double canopy_robust_max_radius = 0.3;  // m: larger blobs (dense foliage, one-sided arcs) keep plain Kasa
   // deg; > 0: the canopy circle is refitted (Kasa) through the outermost
-  // point of each sector of this width around the first centre, twice:
+  // point of each sector (360 / this, rounded up, sectors: at most this
+  // wide) around the first centre, twice:
   // beams enter a canopy before they hit, so a blob of hits is a crescent
   // thicker than the canopy's rim, and a circle through all of it comes out
   // too small and too near the sensor (foliage-2d: radius 0.55 m for 0.69,
