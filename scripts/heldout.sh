@@ -83,6 +83,6 @@ for n in "${names[@]}"; do
 done | awk -F, '
   $6 == "" { printf "| %s | (no score) | | | |\n", $1; next }
   $7 == "" { printf "| %s | %s | (no valid scan) | | |\n", $1, $6; next }
-  { printf "| %s | %s | %s | %s | %.2f |\n", $1, $6, $7, $8, $9; v += $6; y += $7; m += $8; t += $9; k++ }
+  { printf "| %s | %s | %s | %s | %s |\n", $1, $6, $7, $8, $9; v += $6; y += $7; m += $8; t += $9; k++ }
   END { if (k) printf "| **mean of %d** | %.2f | %.3f | %.2f | %.3f |\n", k, v / k, y / k, m / k, t / k }'
 echo "per-scan CSVs and reports: $out" >&2

@@ -17,13 +17,13 @@ for dir in "$work"/suite/*/; do
   "$bin" scan2edge "$dir" --out "$work/out/$name/out.csv" --method all >"$work/out/$name.log" 2>&1 ||
     { echo "scan2edge failed on $name: $work/out/$name.log" >&2; exit 1; }
   # scan2edge's summary: one row per method (edgetrack first).
+  # As written (θ̃ to 3 decimals: rounding it again would round twice).
   # Empty fields (no scored or no valid scan) print as "—", never as 0.
   tail -n +2 "$work/out/$name/out_summary.csv" | awk -F, -v name="$name" '
     function f(v) { return v == "" ? "—" : v }
     {
       past = $10 == "" ? "—" : ($11 == 1 ? ">" : "") $10
-      theta = $8 == "" ? "—" : sprintf("%.2f", $8)
       printf "| %s | %s | %s | %s | %s | %s | %s | %.1f / %.1f |\n", (NR == 1 ? name : ""), $1, f($5), f($6),
-             theta, f($9), past, $12, $13
+             f($8), f($9), past, $12, $13
     }'
 done
