@@ -1,13 +1,14 @@
 // edgetrack scan2edge: a dataset in the public format -> per-scan edge and
 // Frenet state (CSV), and, when ground truth is there, an accuracy report.
 // The estimate never reads groundtruth.csv, truth_poses.csv or truth_edge.csv.
+#include <spdlog/spdlog.h>
+
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <map>
 #include <optional>
-
-#include <spdlog/spdlog.h>
 
 #include "commands.hpp"
 #include "common/accuracy.hpp"
@@ -58,6 +59,7 @@ void snapshot(const std::string& file, const EdgeEstimate& e, const data::Pose3&
 struct MethodRun {
   Method method = Method::EdgeTrack;
   std::vector<EdgeEstimate> estimates;
+  std::size_t valid = 0;       // scans with valid = 1
   Percentiles time{};          // ms per scan, in memory, one thread
   std::optional<Score> score;  // with ground truth only
 };
@@ -72,6 +74,22 @@ std::string output_prefix(const Options& o) {
          (o.report.empty() ? fs::path(o.out).stem().string() + "_" : "");
 }
 
+// A score's figures as the report and the summary print them: scored,
+// valid %, y RMS, y max (cm), theta RMS (deg), c RMS (1/m). Empty where
+// nothing is behind one (no scored scan: no valid fraction; no valid scan:
+// no errors), never a made-up zero.
+std::array<std::string, 6> score_cells(const Score& s) {
+  std::array<std::string, 6> c{std::to_string(s.scored)};
+  if (s.scored) c[1] = fmt::format("{:.2f}", 100 * s.valid_fraction);
+  if (s.valid) {
+    c[2] = fmt::format("{:.2f}", 100 * s.rms_y);
+    c[3] = fmt::format("{:.2f}", 100 * s.max_y);
+    c[4] = fmt::format("{:.3f}", control::rad2deg(s.rms_theta));
+    c[5] = fmt::format("{:.4f}", s.rms_curvature);
+  }
+  return c;
+}
+
 // One row per method, for scripts: the report's figures and the timing,
 // accuracy fields empty without ground truth (never a made-up number).
 void write_summary(const std::string& file, const std::vector<MethodRun>& runs) {
@@ -80,17 +98,10 @@ void write_summary(const std::string& file, const std::vector<MethodRun>& runs) 
   os << "method,scans,valid_scans,scored,valid_pct,y_rms_cm,y_max_cm,theta_rms_deg,c_rms_per_m,"
         "past_end_m,past_end_at_data_end,time_median_ms,time_p95_ms,time_p99_ms\n";
   for (const auto& r : runs) {
-    std::size_t valid = 0;
-    for (const auto& e : r.estimates) valid += e.valid;
-    os << to_string(r.method) << ',' << r.estimates.size() << ',' << valid << ',';
+    os << to_string(r.method) << ',' << r.estimates.size() << ',' << r.valid << ',';
     if (r.score) {
       const Score& s = *r.score;
-      // No scored scan: no valid fraction; no valid one: no error figures.
-      os << s.scored << ',' << (s.scored ? fmt::format("{:.2f}", 100 * s.valid_fraction) : "")
-         << ',';
-      os << (s.valid ? fmt::format("{:.2f},{:.2f},{:.3f},{:.4f},", 100 * s.rms_y, 100 * s.max_y,
-                                   control::rad2deg(s.rms_theta), s.rms_curvature)
-                     : std::string(",,,,"));
+      for (const std::string& cell : score_cells(s)) os << cell << ',';
       // Still valid where the data ends: past_end_m is then only a lower bound.
       os << (s.row_end.found ? fmt::format("{:.2f},{}", s.row_end.valid_past_end,
                                            s.row_end.valid_at_data_end ? 1 : 0)
@@ -123,8 +134,9 @@ void write_csv(const std::string& file, const std::vector<EdgeEstimate>& est) {
 }
 
 // Estimates, side by side with the truth (the truth is read only here).
-void write_report(const Options& o, const data::Dataset& d, const std::vector<MethodRun>& runs) {
-  const std::string prefix = output_prefix(o);
+// prefix: output_prefix(o).
+void write_report(const Options& o, const data::Dataset& d, const std::vector<MethodRun>& runs,
+                  const std::string& prefix) {
   std::ofstream md(prefix + "report.md");
   md << "# scan2edge accuracy: " << d.dir << "\n\nScans after the first " << o.skip
      << " m of true travel where a structure exists; RMS over valid scans.\n\n"
@@ -142,20 +154,17 @@ void write_report(const Options& o, const data::Dataset& d, const std::vector<Me
         s.row_end.found ? fmt::format("  valid {} m past the row end", past_end) : "";
     if (s.valid) {
       spdlog::info(
-          "{:>9}: scored {:4}  valid {:6.2f} %  y RMS {:6.2f} cm  max {:6.2f} cm  theta RMS "
-          "{:5.2f} deg  "
-          "c RMS {:.4f} 1/m{}",
+          "{:>9}: scored {:4}  valid {:6.2f} %  y RMS {:6.2f} cm  max {:6.2f} cm  "
+          "theta RMS {:5.2f} deg  c RMS {:.4f} 1/m{}",
           to_string(r.method), s.scored, 100 * s.valid_fraction, 100 * s.rms_y, 100 * s.max_y,
           control::rad2deg(s.rms_theta), s.rms_curvature, row_end);
-      md << fmt::format("| {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.3f} | {:.4f} | {} |\n",
-                        to_string(r.method), s.scored, 100 * s.valid_fraction, 100 * s.rms_y,
-                        100 * s.max_y, control::rad2deg(s.rms_theta), s.rms_curvature, past_end);
     } else {  // no error to report, and no made-up zero
       spdlog::info("{:>9}: scored {:4}  no valid scan among them{}", to_string(r.method), s.scored,
                    row_end);
-      md << fmt::format("| {} | {} | {} | — | — | — | — | {} |\n", to_string(r.method), s.scored,
-                        s.scored ? fmt::format("{:.2f}", 100 * s.valid_fraction) : "—", past_end);
     }
+    md << "| " << to_string(r.method);
+    for (const std::string& cell : score_cells(s)) md << " | " << (cell.empty() ? "—" : cell);
+    md << " | " << past_end << " |\n";
     std::vector<double> xs, ys;
     for (std::size_t i = 0; i < r.estimates.size() && i < d.groundtruth.size(); ++i) {
       const auto& t = d.groundtruth[i].state;
@@ -222,18 +231,18 @@ void run(Options o) {
       progress.update(i + 1);
     }
     progress.finish();
-    const Percentiles p = percentiles(total);
-    r.time = p;
-    std::size_t valid = 0;
+    r.time = percentiles(total);
     std::map<std::string, std::size_t> reasons;
     for (const auto& e : r.estimates) {
-      valid += e.valid;
+      r.valid += e.valid;
       if (!e.valid) ++reasons[e.status];
     }
     for (const auto& [why, n] : reasons) spdlog::info("{:>9}  invalid: {} x '{}'", "", n, why);
-    spdlog::info("{:>9}: {}/{} valid; per-scan time (in memory, one thread) median {:.3f} ms, p95 {:.3f} ms, "
-                 "p99 {:.3f} ms",
-                 to_string(m), valid, d.size(), p.median, p.p95, p.p99);
+    spdlog::info(
+        "{:>9}: {}/{} valid; per-scan time (in memory, one thread) median {:.3f} ms, p95 {:.3f} "
+        "ms, "
+        "p99 {:.3f} ms",
+        to_string(m), r.valid, d.size(), r.time.median, r.time.p95, r.time.p99);
     spdlog::info("{:>9}  stage medians [ms]: ground {:.3f}, map {:.3f}, cluster {:.3f}, models {:.3f}, select {:.3f}, fit {:.3f}",
                  "", percentiles(t_ground).median, percentiles(t_map).median, percentiles(t_cluster).median,
                  percentiles(t_model).median, percentiles(t_select).median, percentiles(t_fit).median);
@@ -243,12 +252,13 @@ void run(Options o) {
   if (out.has_parent_path()) fs::create_directories(out.parent_path());
   write_csv(o.out, runs.front().estimates);
   spdlog::info("wrote {} ({} rows, method {})", o.out, d.size(), to_string(runs.front().method));
+  const std::string prefix = output_prefix(o);
   if (!d.groundtruth.empty()) {
     const auto travel = travel_distance(d);
     for (auto& r : runs) r.score = score(r.estimates, d.groundtruth, travel, o.skip);
-    write_report(o, d, runs);
+    write_report(o, d, runs, prefix);
   }
-  const std::string summary = output_prefix(o) + "summary.csv";
+  const std::string summary = prefix + "summary.csv";
   write_summary(summary, runs);
   spdlog::info("summary: {}", summary);
 }

@@ -46,6 +46,21 @@ std::map<std::string, std::vector<double>> read_csv(const fs::path& file, std::v
   return cols;
 }
 
+// Every line of a CSV file as its cells, as text: an empty field (an
+// invalid scan's, a missing figure) stays an empty cell.
+std::vector<std::vector<std::string>> read_cells(const fs::path& file) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
 }  // namespace
 
 TEST(Cli, HelpListsTheSubcommands) {
@@ -182,19 +197,7 @@ TEST(Cli, Scan2EdgeSummaryHoldsTheReportsFiguresPerMethod) {
   const Result a =
       run("scan2edge " + d.string() + " --method all --out " + (dir / "a.csv").string());
   ASSERT_EQ(a.code, 0) << a.output;
-  auto rows_of = [](const fs::path& file) {
-    std::vector<std::vector<std::string>> rows;
-    std::ifstream in(file);
-    for (std::string line; std::getline(in, line);) {
-      std::vector<std::string> cells;
-      std::stringstream ls(line);
-      for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
-      if (!line.empty() && line.back() == ',') cells.emplace_back();
-      rows.push_back(cells);
-    }
-    return rows;
-  };
-  const auto summary = rows_of(dir / "a_summary.csv");
+  const auto summary = read_cells(dir / "a_summary.csv");
   ASSERT_EQ(summary.size(), 4u);
   const std::vector<std::string> header = {"method",
                                            "scans",
@@ -211,8 +214,8 @@ TEST(Cli, Scan2EdgeSummaryHoldsTheReportsFiguresPerMethod) {
                                            "time_p95_ms",
                                            "time_p99_ms"};
   EXPECT_EQ(summary[0], header);
-  // The report's table rows: | method | scored | valid % | y RMS | y max | θ RMS | c RMS | past end
-  // |
+  // The report's table rows:
+  // | method | scored | valid % | y RMS | y max | θ RMS | c RMS | past end |
   std::vector<std::vector<std::string>> report;
   std::stringstream md(slurp(dir / "a_report.md"));
   for (std::string line; std::getline(md, line);) {
@@ -228,7 +231,7 @@ TEST(Cli, Scan2EdgeSummaryHoldsTheReportsFiguresPerMethod) {
     }
   }
   ASSERT_EQ(report.size(), 3u);
-  const auto csv = rows_of(dir / "a.csv");  // stamp,valid,...: invalid rows have empty fields
+  const auto csv = read_cells(dir / "a.csv");  // stamp,valid,...: invalid rows have empty fields
   ASSERT_GT(csv.size(), 1u);
   const std::size_t scans = csv.size() - 1;
   const auto valid_rows = static_cast<std::size_t>(
@@ -256,7 +259,7 @@ TEST(Cli, Scan2EdgeSummaryHoldsTheReportsFiguresPerMethod) {
   fs::copy(d / "meta.yaml", bare / "meta.yaml");
   fs::copy(d / "poses.csv", bare / "poses.csv");
   ASSERT_EQ(run("scan2edge " + bare.string() + " --out " + (dir / "b.csv").string()).code, 0);
-  const auto plain = rows_of(dir / "b_summary.csv");
+  const auto plain = read_cells(dir / "b_summary.csv");
   ASSERT_EQ(plain.size(), 2u);
   ASSERT_EQ(plain[1].size(), header.size());
   EXPECT_EQ(plain[1][0], "edgetrack");
@@ -269,7 +272,7 @@ TEST(Cli, Scan2EdgeSummaryHoldsTheReportsFiguresPerMethod) {
   // not zeros, in the summary and in the report.
   ASSERT_EQ(run("scan2edge " + d.string() + " --skip 1000 --out " + (dir / "c.csv").string()).code,
             0);
-  const auto none = rows_of(dir / "c_summary.csv");
+  const auto none = read_cells(dir / "c_summary.csv");
   ASSERT_EQ(none.size(), 2u);
   ASSERT_EQ(none[1].size(), header.size());
   EXPECT_EQ(none[1][3], "0");
@@ -281,7 +284,7 @@ TEST(Cli, Scan2EdgeSummaryHoldsTheReportsFiguresPerMethod) {
   const fs::path end = dir / "end";
   ASSERT_EQ(run("generate --world rows-end --length 10 --seed 4 --out " + end.string()).code, 0);
   ASSERT_EQ(run("scan2edge " + end.string() + " --out " + (dir / "e.csv").string()).code, 0);
-  const auto ended = rows_of(dir / "e_summary.csv");
+  const auto ended = read_cells(dir / "e_summary.csv");
   ASSERT_EQ(ended.size(), 2u);
   ASSERT_EQ(ended[1].size(), header.size());
   ASSERT_NE(ended[1][9], "") << "rows-end has a row end";
