@@ -140,8 +140,11 @@ TEST(TrackerConfig, ErrorsNameTheField) {
   EXPECT_THAT(error_of("model: {canopy_robust_max_radius: 0}\n"), HasSubstr("model.canopy_robust_max_radius"));
   EXPECT_THAT(error_of("model: {canopy_envelope_bin_deg: 0.001}\n"),
               HasSubstr("model.canopy_envelope_bin_deg"));
-  EXPECT_THAT(error_of("model: {canopy_envelope_bin_deg: 90}\n"),
+  EXPECT_THAT(error_of("model: {canopy_envelope_bin_deg: 45}\n"),
               HasSubstr("model.canopy_envelope_bin_deg"));
+  EXPECT_THAT(error_of("model: {canopy_envelope_bin_deg: -20}\n"),
+              HasSubstr("model.canopy_envelope_bin_deg"));
+  EXPECT_EQ(error_of("model: {canopy_envelope_bin_deg: 36}\n"), "");
   EXPECT_THAT(error_of("model: {canopy_envelope_min_radius: .nan}\n"),
               HasSubstr("model.canopy_envelope_min_radius"));
   EXPECT_EQ(error_of("model: {canopy_envelope_bin_deg: 0}\n"), "");
