@@ -76,13 +76,23 @@ for n in "${names[@]}"; do
 done
 echo "| dataset | valid % | y RMS [cm] | y max [cm] | θ̃ RMS [deg] |"
 echo "|---|---|---|---|---|"
-# scan2edge's summary: one header and one row per method (here one). A
-# dataset without a scored or a valid scan is listed, not averaged.
+# scan2edge's summary: one header and one row per method (here one),
+# columns read by their header names. A dataset without a scored or a valid
+# scan is listed, not averaged.
 for n in "${names[@]}"; do
-  tail -n +2 "$out/${n}_summary.csv" | sed "s/^/$n,/"
+  awk -v n="$n" 'NR == 1 { print "dataset," $0; next } { print n "," $0 }' "$out/${n}_summary.csv"
 done | awk -F, '
-  $6 == "" { printf "| %s | (no score) | | | |\n", $1; next }
-  $7 == "" { printf "| %s | %s | (no valid scan) | | |\n", $1, $6; next }
-  { printf "| %s | %s | %s | %s | %s |\n", $1, $6, $7, $8, $9; v += $6; y += $7; m += $8; t += $9; k++ }
+  $1 == "dataset" {
+    if (!h) { for (i = 1; i <= NF; i++) c[$i] = i; h = 1 }
+    split("valid_pct y_rms_cm y_max_cm theta_rms_deg", need, " ")
+    for (j in need) if (!(need[j] in c)) { print "summary without column " need[j] > "/dev/stderr"; exit 1 }
+    next
+  }
+  $c["valid_pct"] == "" { printf "| %s | (no score) | | | |\n", $1; next }
+  $c["y_rms_cm"] == "" { printf "| %s | %s | (no valid scan) | | |\n", $1, $c["valid_pct"]; next }
+  {
+    v1 = $c["valid_pct"]; y1 = $c["y_rms_cm"]; m1 = $c["y_max_cm"]; t1 = $c["theta_rms_deg"]
+    printf "| %s | %s | %s | %s | %s |\n", $1, v1, y1, m1, t1; v += v1; y += y1; m += m1; t += t1; k++
+  }
   END { if (k) printf "| **mean of %d** | %.2f | %.3f | %.2f | %.3f |\n", k, v / k, y / k, m / k, t / k }'
 echo "per-scan CSVs and reports: $out" >&2

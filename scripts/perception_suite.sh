@@ -16,14 +16,22 @@ for dir in "$work"/suite/*/; do
   rm -f "$work/out/$name/out_summary.csv"
   "$bin" scan2edge "$dir" --out "$work/out/$name/out.csv" --method all >"$work/out/$name.log" 2>&1 ||
     { echo "scan2edge failed on $name: $work/out/$name.log" >&2; exit 1; }
-  # scan2edge's summary: one row per method (edgetrack first).
+  # scan2edge's summary: a header, then one row per method (edgetrack
+  # first); columns are read by their header names.
   # As written (θ̃ to 3 decimals: rounding it again would round twice).
   # Empty fields (no scored or no valid scan) print as "—", never as 0.
-  tail -n +2 "$work/out/$name/out_summary.csv" | awk -F, -v name="$name" '
+  awk -F, -v name="$name" '
     function f(v) { return v == "" ? "—" : v }
+    NR == 1 {
+      for (i = 1; i <= NF; i++) c[$i] = i
+      split("method valid_pct y_rms_cm theta_rms_deg c_rms_per_m past_end_m past_end_at_data_end time_median_ms time_p95_ms", need, " ")
+      for (j in need) if (!(need[j] in c)) { print "summary without column " need[j] ": " FILENAME > "/dev/stderr"; exit 1 }
+      next
+    }
     {
-      past = $10 == "" ? "—" : ($11 == 1 ? ">" : "") $10
-      printf "| %s | %s | %s | %s | %s | %s | %s | %.1f / %.1f |\n", (NR == 1 ? name : ""), $1, f($5), f($6),
-             f($8), f($9), past, $12, $13
-    }'
+      past = $c["past_end_m"] == "" ? "—" : ($c["past_end_at_data_end"] == 1 ? ">" : "") $c["past_end_m"]
+      printf "| %s | %s | %s | %s | %s | %s | %s | %.1f / %.1f |\n", (NR == 2 ? name : ""), $c["method"],
+             f($c["valid_pct"]), f($c["y_rms_cm"]), f($c["theta_rms_deg"]), f($c["c_rms_per_m"]), past,
+             $c["time_median_ms"], $c["time_p95_ms"]
+    }' "$work/out/$name/out_summary.csv"
 done
