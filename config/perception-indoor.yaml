@@ -1,6 +1,6 @@
 # edgetrack perception configuration for indoor structures (boxes, walls,
 # shelf legs: the paper's indoor course), scan2edge/follow --config. It is
-# config/perception.yaml (the defaults) with eleven changes, all for what tree
+# config/perception.yaml (the defaults) with twelve changes, all for what tree
 # rows do not have (docs/perception.md, "Indoor profile"); perception::
 # indoor_profile() is the same, and bench and `follow --world indoor` use it
 # when no --config is given:
@@ -28,7 +28,10 @@
 #    0.2 m the course stopped at an obstacle, 20.2 m);
 #  - fit.robust_fit false: at a wall's 90-degree corner Tukey weights
 #    drop the corner's own points and the curve cuts it by 1.25 m, not 0.48
-#    (false is the edge fit up to session 7).
+#    (false is the edge fit up to session 7);
+#  - model.canopy_envelope_bin_deg 0: boxes, walls and legs have no canopy
+#    rim (with the rows' 20 deg the loop came within 0.15 m of a box and
+#    stopped at 20 of 25 m).
 # Every key not written here takes its default (config/perception.yaml).
 cluster:
   post_min_support: 8    # raw points that keep a cluster of < min_points columns (posts, legs)
@@ -47,3 +50,5 @@ filter:
   length: 0.0            # no state filter
 fit:
   robust_fit: false      # corner points keep their pull
+model:
+  canopy_envelope_bin_deg: 0.0  # no canopy rim

@@ -51,7 +51,7 @@ model:
   circle_threshold: 0.02 # m
   canopy_robust_iterations: 0   # >0: Tukey-reweighted Kasa on canopy blobs (a merged weed loses its pull; 5 measured, off: docs/perception.md); 0: plain Kasa
   canopy_robust_max_radius: 0.3 # m: larger blobs keep the plain Kasa fit
-  canopy_envelope_bin_deg: 0.0  # deg, > 0: canopy circle through the outermost hit of each sector (its rim, not the crescent of hits inside it; 20 measured: better rows, but weed ties at a row end flip); 0: off; 2D sensors only
+  canopy_envelope_bin_deg: 20.0 # deg, > 0: canopy circle through the outermost hit of each sector (its rim, not the crescent of hits inside it: foliage-2d 13.39 -> 11.22 cm); 0: off; 2D sensors only
   canopy_envelope_min_radius: 0.0 # m: smaller blobs keep their first circle (0.3: only dense canopies)
   line_threshold: 0.05   # m
   segment_sample: 0.15   # m between edge points along a segment
@@ -110,6 +110,8 @@ validity:
   consensus_jump_hold: 2.0  # m of travel: ...for at most this long (0: never held)
   consensus_jump_hold_time: 2.0  # s: ...or this long, or one scan less than the track had lasted, whichever comes first
   consensus_length: 5.0  # m: a vote weighs 1/(1+(x/L)^2), x along the robot: near trunks outvote far weeds (0: equal)
+  consensus_tie_votes: 0.05  # of quadratics within this fraction of the best's votes, the one with the most points (far trunks behind vs a weed ahead at a row end); 0: votes alone
+  consensus_fallback_gate: 0.4  # m: with no majority, points this far off the previous edge do not go to the fit (0: all do)
   consensus_max_curvature: 0.06  # 1/m: |2c| of the gate's quadratic at most (1.2x the tightest row, R 20 m; 0: 1/chain_min_radius)
 filter:                  # the row is static in odom: the previous state, carried along the new edge, is blended in
   length: 0.3            # m of travel: weight exp(-travel/length) per scan (0: off; none with accumulate false: no odometry)

@@ -200,9 +200,18 @@ TEST(EdgeTrackerSuite, SlopedVineyardIn3DWithinLooseBounds) {
 // 10 m: 0.57 m (rows-end seeds 1-8: 0.44-0.57 m, docs/perception.md). The
 // 6 m setting is not asserted worse here: under clang -O1 (the sanitizer
 // build) its run happens to end at 0.58 m.
+// With the canopy rim (session 16) the weed and the far trunks behind the
+// robot tie in the consensus's votes: the trunks' quadratic holds five
+// points, the weed's four (it drops the trunk 3.4 m back), within 1 % of
+// each other's votes. By votes alone the weed won: valid 2.54 m past the
+// end; the tie rule takes the set with more points (0.65 m).
 TEST(EdgeTracker, ValidEndsWithinAMetreOfTheLastTreeDespiteAWeedPastIt) {
   const Recorded rec = record("rows-end", 30.0, 2);
   ASSERT_FALSE(rec.frames.back().frenet.has_value()) << "the run must pass the row's end";
+  ep::TrackerConfig votes_alone;
+  votes_alone.validity.consensus_tie_votes = 0.0;
+  ASSERT_GT(run(rec, ep::Method::EdgeTrack, votes_alone).valid_past_end, 1.0)
+      << "the weed no longer ties with the trunks: the case is gone";
   const Errors e = run(rec, ep::Method::EdgeTrack);
   EXPECT_GE(e.valid_fraction, 0.96);
   EXPECT_LE(e.valid_past_end, 1.0);
@@ -578,6 +587,27 @@ TEST(EdgeTracker, WeedsBehindTheRowDoNotPullTheEdgeOffTheTrunks) {
   EXPECT_GE(e.valid_fraction, 0.98);
   EXPECT_LE(e.max_y, 0.25);
   EXPECT_LE(e.rms_y, 0.08);
+}
+
+// rows-scurve seed 22: 3.8 s in, no quadratic holds half the votes: the
+// previous Γ's three trunks beside the robot against three weeds 0.6 m
+// behind them and two trunks ahead, where the S-curve bends. The points then
+// went to the fit as they were, weeds too; the next scan's fit failed and,
+// with no previous Γ left, the weeds' quadratic started a new track (48 cm
+// RMS, 73 cm max over these 12 m, with the canopy rim). Without a majority,
+// points more than validity.consensus_fallback_gate (0.4 m) off the
+// previous Γ now stay out of the fit.
+TEST(EdgeTracker, WithoutAMajorityPointsFarOffThePreviousEdgeStayOutOfTheFit) {
+  const Recorded rec = record(ed::make_scenario("rows-scurve", 22, std::nullopt, 40.0), 300);
+  ep::TrackerConfig all_points;
+  all_points.validity.consensus_fallback_gate = 0.0;
+  const Errors taken = run(rec, ep::Method::EdgeTrack, all_points);
+  ASSERT_GE(taken.max_y, 0.4) << "the weeds no longer reach the fit: the case is gone";
+  const Errors e = run(rec, ep::Method::EdgeTrack);
+  // Measured: 3.1 cm RMS, 8.2 cm max, valid 100 %.
+  EXPECT_GE(e.valid_fraction, 0.98);
+  EXPECT_LE(e.max_y, 0.2);
+  EXPECT_LE(e.rms_y, 0.06);
 }
 
 // The row is static in odom: blending the previous state, carried along the

@@ -80,19 +80,20 @@ TEST(TrackerConfig, IndoorProfileKeepsPostsAndDropsTheRowOnlyGates) {
   const auto c = ea::load_tracker_config(std::string(EDGETRACK_SOURCE_DIR) + "/config/perception-indoor.yaml");
   // ...equals what bench and `follow --world indoor` use without a file...
   expect_same_values(c, edgetrack::perception::indoor_profile(), "config/perception-indoor.yaml");
-  // ...and differs from the defaults in the eleven keys its header lists.
+  // ...and differs from the defaults in the twelve keys its header lists.
   const auto v = ea::tracker_config_values(c);
   const auto d = ea::tracker_config_values(edgetrack::perception::TrackerConfig{});
   std::set<std::string> changed;
   for (std::size_t i = 0; i < v.size() && i < d.size(); ++i) {
     if (v[i].second != d[i].second) changed.insert(v[i].first);
   }
-  EXPECT_EQ(changed, (std::set<std::string>{
-                         "cluster.post_min_support", "validity.consensus_threshold",
-                         "validity.max_curvature", "map.ray_angle", "selection.behind",
-                         "selection.chain_bend_from_mean", "selection.stretch_follows_bend",
-                         "selection.chain_direction_from_previous",
-                         "selection.chain_prior_tolerance", "filter.length", "fit.robust_fit"}));
+  EXPECT_EQ(changed,
+            (std::set<std::string>{
+                "cluster.post_min_support", "validity.consensus_threshold",
+                "validity.max_curvature", "map.ray_angle", "selection.behind",
+                "selection.chain_bend_from_mean", "selection.stretch_follows_bend",
+                "selection.chain_direction_from_previous", "selection.chain_prior_tolerance",
+                "filter.length", "fit.robust_fit", "model.canopy_envelope_bin_deg"}));
   EXPECT_EQ(c.cluster.post_min_support, 8);
   EXPECT_DOUBLE_EQ(c.selection.behind, 6.0);
 }
@@ -115,6 +116,12 @@ TEST(TrackerConfig, ErrorsNameTheField) {
   EXPECT_THAT(error_of("ground: {band_min: 1.0, band_max: 0.5}\n"), HasSubstr("ground.band_max"));
   EXPECT_THAT(error_of("selection: {chain_min_radius: -5}\n"), HasSubstr("selection.chain_min_radius"));
   EXPECT_THAT(error_of("validity: {consensus_length: -1}\n"), HasSubstr("validity.consensus_length"));
+  EXPECT_THAT(error_of("validity: {consensus_tie_votes: 0.5}\n"),
+              HasSubstr("validity.consensus_tie_votes"));
+  EXPECT_THAT(error_of("validity: {consensus_tie_votes: -0.05}\n"),
+              HasSubstr("validity.consensus_tie_votes"));
+  EXPECT_THAT(error_of("validity: {consensus_fallback_gate: -0.4}\n"),
+              HasSubstr("validity.consensus_fallback_gate"));
   EXPECT_THAT(error_of("validity: {max_curvature: -0.1}\n"), HasSubstr("validity.max_curvature"));
   EXPECT_THAT(error_of("filter: {length: -1}\n"), HasSubstr("filter.length"));
   EXPECT_THAT(error_of("filter: {max_jump: 0}\n"), HasSubstr("filter.max_jump"));

@@ -148,6 +148,8 @@ constexpr Key<Validity> kValidityKeys[] = {
     {"consensus_threshold", &Validity::consensus_threshold},
     {"consensus_threshold_growth", &Validity::consensus_threshold_growth},
     {"consensus_length", &Validity::consensus_length},
+    {"consensus_tie_votes", &Validity::consensus_tie_votes},
+    {"consensus_fallback_gate", &Validity::consensus_fallback_gate},
     {"max_curvature", &Validity::max_curvature},
     {"consensus_prior_gate", &Validity::consensus_prior_gate},
     {"consensus_prior_angle", &Validity::consensus_prior_angle},
@@ -277,6 +279,11 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
             "must be >= 0 (0: no limit)");
     require(r, v, "validity.consensus_length", c.validity.consensus_length >= 0.0,
             "must be >= 0 (0: equal votes)");
+    require(r, v, "validity.consensus_tie_votes",
+            c.validity.consensus_tie_votes >= 0.0 && c.validity.consensus_tie_votes < 0.5,
+            "must be in [0, 0.5) (0: votes alone)");
+    require(r, v, "validity.consensus_fallback_gate", c.validity.consensus_fallback_gate >= 0.0,
+            "must be >= 0 (0: every point goes to the fit)");
     require(r, v, "validity.consensus_threshold_growth", c.validity.consensus_threshold_growth >= 0.0,
             "must be >= 0 (0: the same threshold everywhere)");
     require(r, v, "validity.consensus_prior_angle", c.validity.consensus_prior_angle >= 0.0,

@@ -179,11 +179,38 @@ struct QuadraticSearch {
   BestQuadratic with_prior, any;
 };
 
+struct ScoredQuadratic {
+  BestQuadratic q;
+  bool admitted = false;  // by the prior
+};
+
+// Of the quadratics within `tie` of `best`'s votes, the one with the most
+// points (then the most votes, then the least residual). Never across half
+// the votes: a majority winner is replaced only by another majority.
+BestQuadratic most_points_among_ties(const std::vector<ScoredQuadratic>& all,
+                                     const BestQuadratic& best, double tie, double total_votes,
+                                     bool admitted_only) {
+  const bool majority = 2.0 * best.votes >= total_votes;
+  const double floor = std::max((1.0 - tie) * best.votes, majority ? 0.5 * total_votes : 0.0);
+  BestQuadratic pick = best;
+  for (const ScoredQuadratic& k : all) {
+    if ((admitted_only && !k.admitted) || k.q.votes < floor) continue;
+    const bool more =
+        k.q.count > pick.count ||
+        (k.q.count == pick.count && (k.q.votes > pick.votes + 1e-9 ||
+                                     (k.q.votes > pick.votes - 1e-9 && k.q.cost < pick.cost)));
+    if (more) pick = k.q;
+  }
+  return pick;
+}
+
 QuadraticSearch search_quadratics(const ConsensusPoints& c, double max_curvature,
-                                  const ConsensusPrior* prior) {
+                                  const ConsensusPrior* prior, double tie) {
   QuadraticSearch out;
   const std::vector<Eigen::Vector2d>& r = c.r;
   const std::size_t n = r.size();
+  std::vector<ScoredQuadratic> scored;  // only for the ties
+  if (tie > 0.0) scored.reserve(n * (n - 1) * (n - 2) / 6);
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
       for (std::size_t k = j + 1; k < n; ++k) {
@@ -204,10 +231,18 @@ QuadraticSearch search_quadratics(const ConsensusPoints& c, double max_curvature
             ++count;
           }
         }
+        const bool admitted = prior && prior->admits(q);
         out.any.offer(votes, cost, count, q);
-        if (prior && prior->admits(q)) out.with_prior.offer(votes, cost, count, q);
+        if (admitted) out.with_prior.offer(votes, cost, count, q);
+        if (tie > 0.0) scored.push_back({{votes, cost, count, q}, admitted});
       }
     }
+  }
+  if (tie > 0.0) {
+    if (out.any.count > 0)
+      out.any = most_points_among_ties(scored, out.any, tie, c.total_votes, false);
+    if (out.with_prior.count > 0)
+      out.with_prior = most_points_among_ties(scored, out.with_prior, tie, c.total_votes, true);
   }
   return out;
 }
@@ -232,23 +267,28 @@ bool holds_jump(const ConsensusPoints& c, const BestQuadratic& with_prior,
 // least-squares curve would bend towards, fall outside. A quadratic, so that
 // a curved row keeps all its trunks. Votes weigh 1/(1 + (x/length)^2)
 // (length > 0): of two sets of the same size, the one with the trunks beside
-// the robot wins (the set of far weeds used to win such ties on cost).
+// the robot wins (the set of far weeds used to win such ties on cost); of
+// two within `tie` of each other's votes, the one with more points.
 // `jump`: whether, the prior's quadratics holding no majority, the best of
 // all (majority or not) jumps far off the prior, and whether the prior held
-// it back; Skipped: too few or too many points for a consensus.
+// it back; Skipped: too few or too many points for a consensus. `gated`:
+// false when no quadratic held half the votes and the points are returned
+// as given, for the fit to sort out.
 enum class Jump { Skipped, None, Held, Taken };
-std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector2d>& pts,
-                                                 const data::Pose2& robot,
-                                                 const ConsensusGate& gate, double max_curvature,
-                                                 double length,
-                                                 const ConsensusPrior* prior = nullptr,
-                                                 Jump* jump = nullptr) {
-  if (jump) *jump = Jump::Skipped;
+struct Consensus {
+  std::vector<Eigen::Vector2d> points;
+  Jump jump = Jump::Skipped;
+  bool gated = false;
+};
+
+Consensus quadratic_consensus(const std::vector<Eigen::Vector2d>& pts, const data::Pose2& robot,
+                              const ConsensusGate& gate, double max_curvature, double length,
+                              double tie, const ConsensusPrior* prior = nullptr) {
   const std::size_t n = pts.size();
-  if (n < 4 || n > 40) return pts;
-  if (jump) *jump = Jump::None;
+  if (n < 4 || n > 40) return {pts, Jump::Skipped, false};
+  Consensus out{{}, Jump::None, true};
   const ConsensusPoints c = consensus_points(pts, robot, gate, length);
-  const QuadraticSearch found = search_quadratics(c, max_curvature, prior);
+  const QuadraticSearch found = search_quadratics(c, max_curvature, prior, tie);
   // No clear consensus: with a prior, try without it, unless the best
   // quadratic then jumps far off it and the jump is still held back; else
   // leave it to the fit.
@@ -256,15 +296,30 @@ std::vector<Eigen::Vector2d> quadratic_consensus(const std::vector<Eigen::Vector
   if (prior && !use_prior && prior->jump_distance > 0.0 &&
       prior->offset(found.any.q) > prior->jump_distance) {
     use_prior = holds_jump(c, found.with_prior, *prior);
-    if (jump) *jump = use_prior ? Jump::Held : Jump::Taken;
+    out.jump = use_prior ? Jump::Held : Jump::Taken;
   }
   const BestQuadratic& best = use_prior ? found.with_prior : found.any;
-  if (!use_prior && 2.0 * best.votes < c.total_votes) return pts;
-  std::vector<Eigen::Vector2d> out;
+  if (!use_prior && 2.0 * best.votes < c.total_votes) {
+    out.points = pts;
+    out.gated = false;
+    return out;
+  }
   for (std::size_t i = 0; i < n; ++i) {
-    if (c.inlier(best.q, i)) out.push_back(pts[i]);
+    if (c.inlier(best.q, i)) out.points.push_back(pts[i]);
   }
   return out;
+}
+
+// The points within `gate` of `curve` where they lie along it (past its
+// ends: kept), unless fewer than `min_points` would be left.
+std::vector<Eigen::Vector2d> near_curve(std::vector<Eigen::Vector2d> pts, const data::Path2& curve,
+                                        double gate, int min_points) {
+  std::vector<Eigen::Vector2d> near;
+  for (const auto& p : pts) {
+    const auto proj = curve.project({p.x(), p.y(), 0.0});
+    if (!proj.inside || std::abs(proj.state.y) <= gate) near.push_back(p);
+  }
+  return static_cast<int>(near.size()) >= min_points ? near : pts;
 }
 
 }  // namespace
@@ -876,15 +931,22 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
       }
     }
     if (!prior) track_.since.reset();  // this scan's Γ starts a new track
-    Jump jump = Jump::None;
-    auto consensus = quadratic_consensus(
-        out.edge_points, robot, {v.consensus_threshold, v.consensus_threshold_growth},
-        consensus_curvature_limit(), v.consensus_length, prior ? &*prior : nullptr, &jump);
+    Consensus consensus = quadratic_consensus(out.edge_points, robot,
+                                              {v.consensus_threshold, v.consensus_threshold_growth},
+                                              consensus_curvature_limit(), v.consensus_length,
+                                              v.consensus_tie_votes, prior ? &*prior : nullptr);
+    const Jump jump = consensus.jump;
     const Span now{in.stamp, consensus_travel_, consensus_scans_};
     if (jump == Jump::None || jump == Jump::Taken) jump_.since.reset();
     if (jump == Jump::Held && !jump_.since) jump_ = now;
     if (jump == Jump::Taken || !track_.since) track_ = now;
-    if (static_cast<int>(consensus.size()) >= config_.validity.min_points) out.edge_points = std::move(consensus);
+    // Without a majority the points go to the fit, but not those a row
+    // cannot have moved to since the previous scan.
+    if (prior && jump == Jump::None && !consensus.gated && v.consensus_fallback_gate > 0.0)
+      consensus.points = near_curve(std::move(consensus.points), last_curve_,
+                                    v.consensus_fallback_gate, v.min_points);
+    if (static_cast<int>(consensus.points.size()) >= config_.validity.min_points)
+      out.edge_points = std::move(consensus.points);
   }
   EdgeFit f = fit(out.edge_points, robot);
   // Robust refit: points far off the first fit (a weed, a branch tip, the

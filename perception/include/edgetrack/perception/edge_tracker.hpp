@@ -116,6 +116,20 @@ struct ValidityConfig {
   // with the tight gate above (10 m: scurve-2d 5.20 vs 2.97 cm, the near
   // part of an S-curve is what the robot needs).
   double consensus_length = 5.0;
+  // Of the consensus quadratics within this fraction of the best's votes,
+  // the one with the most points wins (then votes, then residual), never
+  // across half the votes. At a row's end the far trunks behind the robot,
+  // down-weighted by consensus_length, tied with a weed ahead, and 1 cm
+  // moves decided (rows-end seed 2 with the canopy rim: valid 2.54 -> 0.65 m
+  // past the last tree). 0: votes alone.
+  double consensus_tie_votes = 0.05;
+  // m: while tracking, when no quadratic holds half the votes (the points
+  // go to the fit as they are), the points farther than this from the
+  // previous Γ, where they lie along it, are dropped first: a row does not
+  // move that far between scans (held-out rows-scurve seed 22: weeds 0.6 m
+  // behind the trunks entered the fit and then won, 26.5 -> 5.1 cm with the
+  // canopy rim). Kept if fewer than min_points would be left. 0: all go.
+  double consensus_fallback_gate = 0.4;
   // m: while tracking, the consensus quadratic must pass this close to the
   // previous Γ beside the robot (a weed's quadratic jumps tens of cm there);
   // when none of the quadratics that do holds half the votes, the gate runs
@@ -258,6 +272,9 @@ struct TrackerConfig {
 // The searched side ends at the straight heading line: bent as for rows, it
 // let more of the shelf-leg circle (trunk candidates) in and the closed
 // loop was valid on 95.2 % of its scans, not 98.5.
+// No canopy rim (model.canopy_envelope_bin_deg): boxes, walls and legs are
+// no canopies; with the rows' 20 deg the loop came within 0.15 m of a box
+// and stopped at 20 of 25 m.
 inline TrackerConfig indoor_profile(TrackerConfig base = {}) {
   base.map.ray_angle = 0.0;  // a ray to every hit: with one per direction cell the legs were lost
   base.cluster.post_min_support = 8;
@@ -270,6 +287,7 @@ inline TrackerConfig indoor_profile(TrackerConfig base = {}) {
   base.selection.chain_prior_tolerance = 0.0;
   base.filter.length = 0.0;
   base.fit.robust_fit = false;  // a wall's corner points keep their pull
+  base.model.canopy_envelope_bin_deg = 0.0;  // boxes and walls have no canopy rim
   return base;
 }
 

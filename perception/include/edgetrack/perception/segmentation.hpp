@@ -95,12 +95,13 @@ struct ModelConfig {
   // too small and too near the sensor (foliage-2d: radius 0.55 m for 0.69,
   // centres 8-11 cm towards the robot beside it; through the rim 0.68 m,
   // 6-7 cm). 2D sensors only: a 3D band stacks canopy sections of different
-  // radii (EdgeTracker turns it off there). 0, the default: 20 helped most
-  // 2D rows (suite 2.05 -> 1.89 cm, 101 of 158 datasets better, 29 worse)
-  // but moved ring centres by ~1 cm, which flipped near ties of the
-  // consensus towards weeds (rows-end seed 2: valid 0.61 -> 2.54 m past the
-  // last tree; docs/perception.md, "Session 15").
-  double canopy_envelope_bin_deg = 0.0;
+  // radii (EdgeTracker turns it off there). 0: off. On by default since
+  // session 16, with the consensus's tie rule and fallback gate
+  // (ValidityConfig): alone it moved ring centres by ~1 cm, which flipped
+  // near ties of the consensus towards weeds (rows-end seed 2: valid 0.61
+  // -> 2.54 m past the last tree; docs/perception.md, "Session 15" and
+  // "Session 16").
+  double canopy_envelope_bin_deg = 20.0;
   // m: only blobs whose first circle is at least this large (0.3: dense
   // canopies, not a thin canopy's 0.2 m ring round its trunk).
   double canopy_envelope_min_radius = 0.0;
