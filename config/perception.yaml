@@ -51,7 +51,7 @@ model:
   circle_threshold: 0.02 # m
   canopy_robust_iterations: 0   # >0: Tukey-reweighted Kasa on canopy blobs (a merged weed loses its pull; 5 measured, off: docs/perception.md); 0: plain Kasa
   canopy_robust_max_radius: 0.3 # m: larger blobs keep the plain Kasa fit
-  canopy_envelope_bin_deg: 20.0 # deg, > 0: canopy circle through the outermost hit of each sector (its rim, not the crescent of hits inside it: foliage-2d 13.39 -> 11.22 cm); 0: off; 2D sensors only
+  canopy_envelope_bin_deg: 20.0 # deg, > 0: canopy circle through the outermost hit of each sector (its rim, not the crescent of hits inside it: foliage-2d 13.39 -> 11.47 cm); 0: off; 2D sensors only
   canopy_envelope_min_radius: 0.0 # m: smaller blobs keep their first circle (0.3: only dense canopies)
   line_threshold: 0.05   # m
   segment_sample: 0.15   # m between edge points along a segment

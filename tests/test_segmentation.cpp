@@ -278,6 +278,8 @@ TEST(Models, WeedMergedIntoACanopyRingDoesNotPullItsCentre) {
   ep::ModelConfig plain, robust;
   plain.canopy_robust_iterations = 0;
   robust.canopy_robust_iterations = 5;
+  // The Kasa fits alone: the rim's refit (on by default) is the next test's.
+  plain.canopy_envelope_bin_deg = robust.canopy_envelope_bin_deg = 0.0;
   const auto before = ep::fit_structure(pts, sensor, plain);
   ASSERT_EQ(before.kind, ep::StructureModel::Kind::Trunk);
   ASSERT_FALSE(before.circle_fitted);

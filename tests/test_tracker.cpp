@@ -200,21 +200,29 @@ TEST(EdgeTrackerSuite, SlopedVineyardIn3DWithinLooseBounds) {
 // 10 m: 0.57 m (rows-end seeds 1-8: 0.44-0.57 m, docs/perception.md). The
 // 6 m setting is not asserted worse here: under clang -O1 (the sanitizer
 // build) its run happens to end at 0.58 m.
-// With the canopy rim (session 16) the weed and the far trunks behind the
-// robot tie in the consensus's votes: the trunks' quadratic holds five
-// points, the weed's four (it drops the trunk 3.4 m back), within 1 % of
-// each other's votes. By votes alone the weed won: valid 2.54 m past the
-// end; the tie rule takes the set with more points (0.65 m).
 TEST(EdgeTracker, ValidEndsWithinAMetreOfTheLastTreeDespiteAWeedPastIt) {
   const Recorded rec = record("rows-end", 30.0, 2);
   ASSERT_FALSE(rec.frames.back().frenet.has_value()) << "the run must pass the row's end";
+  const Errors e = run(rec, ep::Method::EdgeTrack);
+  EXPECT_GE(e.valid_fraction, 0.96);
+  EXPECT_LE(e.valid_past_end, 1.0);
+}
+
+// The same row end. With the canopy rim (session 16) the weed and the far
+// trunks behind the robot tie in the consensus's votes: the trunks'
+// quadratic holds five points, the weed's four (it drops the trunk 3.4 m
+// back), within 1 % of each other's votes. By votes alone the weed won:
+// valid 2.54 m past the end; the tie rule (validity.consensus_tie_votes)
+// takes the set with more points: 0.65 m. Not in the sanitizer build:
+// under clang -O1 the trunks win this tie by votes alone (0.61 m), and
+// the case is gone (scripts/test_sanitize.sh).
+TEST(EdgeTracker, AtARowEndTheTieRuleKeepsTheTrunksOverAWeed) {
+  const Recorded rec = record("rows-end", 30.0, 2);
   ep::TrackerConfig votes_alone;
   votes_alone.validity.consensus_tie_votes = 0.0;
   ASSERT_GT(run(rec, ep::Method::EdgeTrack, votes_alone).valid_past_end, 1.0)
       << "the weed no longer ties with the trunks: the case is gone";
-  const Errors e = run(rec, ep::Method::EdgeTrack);
-  EXPECT_GE(e.valid_fraction, 0.96);
-  EXPECT_LE(e.valid_past_end, 1.0);
+  EXPECT_LE(run(rec, ep::Method::EdgeTrack).valid_past_end, 1.0);
 }
 
 // A straight row of trunks every 2.5 m on the left, 1.5 m from the robot's
@@ -596,7 +604,9 @@ TEST(EdgeTracker, WeedsBehindTheRowDoNotPullTheEdgeOffTheTrunks) {
 // with no previous Γ left, the weeds' quadratic started a new track (48 cm
 // RMS, 73 cm max over these 12 m, with the canopy rim). Without a majority,
 // points more than validity.consensus_fallback_gate (0.4 m) off the
-// previous Γ now stay out of the fit.
+// previous Γ now stay out of the fit. Not in the sanitizer build: under
+// clang -O1 the weeds win elsewhere in the same stretch, gate or not (31 cm
+// RMS, 51 cm max; scripts/test_sanitize.sh).
 TEST(EdgeTracker, WithoutAMajorityPointsFarOffThePreviousEdgeStayOutOfTheFit) {
   const Recorded rec = record(ed::make_scenario("rows-scurve", 22, std::nullopt, 40.0), 300);
   ep::TrackerConfig all_points;

@@ -186,7 +186,9 @@ struct ScoredQuadratic {
 
 // Of the quadratics within `tie` of `best`'s votes, the one with the most
 // points (then the most votes, then the least residual). Never across half
-// the votes: a majority winner is replaced only by another majority.
+// the votes: a majority winner is replaced only by another majority. A
+// winner without a majority is re-picked too, and it is the one the jump
+// test measures (quadratic_consensus).
 BestQuadratic most_points_among_ties(const std::vector<ScoredQuadratic>& all,
                                      const BestQuadratic& best, double tie, double total_votes,
                                      bool admitted_only) {
@@ -210,7 +212,7 @@ QuadraticSearch search_quadratics(const ConsensusPoints& c, double max_curvature
   const std::vector<Eigen::Vector2d>& r = c.r;
   const std::size_t n = r.size();
   std::vector<ScoredQuadratic> scored;  // only for the ties
-  if (tie > 0.0) scored.reserve(n * (n - 1) * (n - 2) / 6);
+  if (tie > 0.0 && n >= 3) scored.reserve(n * (n - 1) * (n - 2) / 6);
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
       for (std::size_t k = j + 1; k < n; ++k) {

@@ -121,14 +121,17 @@ struct ValidityConfig {
   // across half the votes. At a row's end the far trunks behind the robot,
   // down-weighted by consensus_length, tied with a weed ahead, and 1 cm
   // moves decided (rows-end seed 2 with the canopy rim: valid 2.54 -> 0.65 m
-  // past the last tree). 0: votes alone.
+  // past the last tree). The jump test (consensus_jump) measures the
+  // re-picked winner. 0: votes alone.
   double consensus_tie_votes = 0.05;
-  // m: while tracking, when no quadratic holds half the votes (the points
-  // go to the fit as they are), the points farther than this from the
-  // previous Γ, where they lie along it, are dropped first: a row does not
-  // move that far between scans (held-out rows-scurve seed 22: weeds 0.6 m
-  // behind the trunks entered the fit and then won, 26.5 -> 5.1 cm with the
-  // canopy rim). Kept if fewer than min_points would be left. 0: all go.
+  // m: while tracking with a prior (consensus_prior_gate or _angle > 0),
+  // when no quadratic holds half the votes and no far jump was taken (the
+  // points go to the fit as they are), the points farther than this from
+  // the previous Γ, where they lie along it, are dropped first: a row does
+  // not move that far between scans (held-out rows-scurve seed 22: weeds
+  // 0.6 m behind the trunks entered the fit and then won, 26.5 -> 5.1 cm
+  // with the canopy rim). Kept if fewer than min_points would be left. 0:
+  // all go.
   double consensus_fallback_gate = 0.4;
   // m: while tracking, the consensus quadratic must pass this close to the
   // previous Γ beside the robot (a weed's quadratic jumps tens of cm there);
