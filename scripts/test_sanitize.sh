@@ -45,9 +45,10 @@ source ./scripts/sanitizer_env.sh
 # the jump with: 49 cm max, as without the hold.
 # And EdgeTracker.AtARowEndTheTieRuleKeepsTheTrunksOverAWeed and
 # EdgeTracker.WithoutAMajorityPointsFarOffThePreviousEdgeStayOutOfTheFit
-# (session 16), the same kind: under clang -O1 the trunks of rows-end seed 2
-# win the tie by votes alone (the case is gone: 0.61 m), and the weeds of
-# rows-scurve seed 22 win elsewhere in the stretch, gate or not (31 cm RMS).
+# (session 16), the same kind: under clang -O1 the generator's ray casting
+# rounds differently and writes sibling scans of the same seeds; rows-end
+# seed 2's then hold no tie (the case is gone: 0.61 m by votes alone), and
+# on rows-scurve seed 22's the weeds win another way, gate or not (31 cm RMS).
 # The row-end test itself (ValidEndsWithinAMetre...) runs here.
 exclude='^regress_recorded$|^consumer_find_package$|^EdgeFit.StraightRowCentimetreAndSubDegree$|^Robots/FollowStraight.TracksTheRowAfterSettling/|^CarLike.MatchesTheClosedLoopEquationWithIdealActuators$|^EdgeTrackerSuite\.|^BenchCli\.QuickReportIsCompleteAndFinite$|^Follow\.WeedsAtTheRowEndDoNotTurnTheEdge$|^Follow\.ValidEndsWithinAMetreOfTheLastTrunk$|^Follow\.ARowsLastTrunkEndsTheEstimate$|^EdgeTracker\.WeedsBehindTheRowDoNotPullTheEdgeOffTheTrunks$|^EdgeTracker\.AtARowEndTheTieRuleKeepsTheTrunksOverAWeed$|^EdgeTracker\.WithoutAMajorityPointsFarOffThePreviousEdgeStayOutOfTheFit$'
 ctest --test-dir build-asan --output-on-failure -j "$JOBS" -E "$exclude"

@@ -214,8 +214,9 @@ TEST(EdgeTracker, ValidEndsWithinAMetreOfTheLastTreeDespiteAWeedPastIt) {
 // back), within 1 % of each other's votes. By votes alone the weed won:
 // valid 2.54 m past the end; the tie rule (validity.consensus_tie_votes)
 // takes the set with more points: 0.65 m. Not in the sanitizer build:
-// under clang -O1 the trunks win this tie by votes alone (0.61 m), and
-// the case is gone (scripts/test_sanitize.sh).
+// under clang -O1 the generator's ray casting rounds differently and the
+// scans of this seed hold no such tie (votes alone: 0.61 m), so the case
+// is gone (scripts/test_sanitize.sh).
 TEST(EdgeTracker, AtARowEndTheTieRuleKeepsTheTrunksOverAWeed) {
   const Recorded rec = record("rows-end", 30.0, 2);
   ep::TrackerConfig votes_alone;
@@ -605,8 +606,9 @@ TEST(EdgeTracker, WeedsBehindTheRowDoNotPullTheEdgeOffTheTrunks) {
 // RMS, 73 cm max over these 12 m, with the canopy rim). Without a majority,
 // points more than validity.consensus_fallback_gate (0.4 m) off the
 // previous Γ now stay out of the fit. Not in the sanitizer build: under
-// clang -O1 the weeds win elsewhere in the same stretch, gate or not (31 cm
-// RMS, 51 cm max; scripts/test_sanitize.sh).
+// clang -O1 the generator writes sibling scans of this seed, on which the
+// weeds win another way, gate or not (31 cm RMS, 51 cm max;
+// scripts/test_sanitize.sh, docs/perception.md "Session 16").
 TEST(EdgeTracker, WithoutAMajorityPointsFarOffThePreviousEdgeStayOutOfTheFit) {
   const Recorded rec = record(ed::make_scenario("rows-scurve", 22, std::nullopt, 40.0), 300);
   ep::TrackerConfig all_points;
