@@ -239,9 +239,8 @@ void run(Options o) {
     }
     for (const auto& [why, n] : reasons) spdlog::info("{:>9}  invalid: {} x '{}'", "", n, why);
     spdlog::info(
-        "{:>9}: {}/{} valid; per-scan time (in memory, one thread) median {:.3f} ms, p95 {:.3f} "
-        "ms, "
-        "p99 {:.3f} ms",
+        "{:>9}: {}/{} valid; per-scan time (in memory, one thread) median {:.3f} ms, "
+        "p95 {:.3f} ms, p99 {:.3f} ms",
         to_string(m), r.valid, d.size(), r.time.median, r.time.p95, r.time.p99);
     spdlog::info("{:>9}  stage medians [ms]: ground {:.3f}, map {:.3f}, cluster {:.3f}, models {:.3f}, select {:.3f}, fit {:.3f}",
                  "", percentiles(t_ground).median, percentiles(t_map).median, percentiles(t_cluster).median,

@@ -331,9 +331,10 @@ bool rim_circle(const std::vector<Eigen::Vector2d>& pts, double bin_deg, Eigen::
       const double turn = (std::atan2(v.y(), v.x()) + M_PI) / (2.0 * M_PI);  // [0, 1]
       const auto k =
           static_cast<std::size_t>(std::clamp(static_cast<int>(turn * sectors), 0, sectors - 1));
-      if (outermost[k] < 0 || v.norm() > reach[k]) {
+      const double d = v.norm();
+      if (outermost[k] < 0 || d > reach[k]) {
         outermost[k] = static_cast<int>(i);
-        reach[k] = v.norm();
+        reach[k] = d;
       }
     }
     rim.clear();
@@ -367,6 +368,10 @@ StructureModel fit_with_spread(const std::vector<Eigen::Vector2d>& cluster, cons
     m.kind = StructureModel::Kind::Trunk;
     const double depth_of_mean = (mean - sensor).norm();
     auto behind = [&](const Eigen::Vector2d& c) { return (c - sensor).norm() >= depth_of_mean - 0.02; };
+    // A canopy's circle: not too large, behind the hits, and around them.
+    auto canopy = [&](const Eigen::Vector2d& c, double r) {
+      return r <= config.canopy_radius_max && behind(c) && (c - mean).norm() <= r + 0.05;
+    };
     pcl::ModelCoefficients c;
     pcl::PointIndices in;
     // A circle from fewer than 5 points of a half-seen trunk is noise; a
@@ -379,17 +384,15 @@ StructureModel fit_with_spread(const std::vector<Eigen::Vector2d>& cluster, cons
       m.centre = {c.values[0], c.values[1]};
       m.radius = c.values[2];
       m.circle_fitted = true;
-    } else if (Eigen::Vector2d kc; cluster.size() >= 5 && kasa_circle(cluster, kc, m.radius) &&
-                                   m.radius <= config.canopy_radius_max && behind(kc) &&
-                                   (kc - mean).norm() <= m.radius + 0.05) {
+    } else if (Eigen::Vector2d kc;
+               cluster.size() >= 5 && kasa_circle(cluster, kc, m.radius) && canopy(kc, m.radius)) {
       // The near arc of a canopy grazed by the scan plane: its centre is the
       // trunk's (a canopy is centred on its trunk), best seen on its rim.
       Eigen::Vector2d rim_c = kc;
       double rim_r = m.radius;
       if (config.canopy_envelope_bin_deg > 0.0 && m.radius >= config.canopy_envelope_min_radius &&
           rim_circle(cluster, config.canopy_envelope_bin_deg, rim_c, rim_r) &&
-          rim_r <= config.canopy_radius_max && behind(rim_c) &&
-          (rim_c - mean).norm() <= rim_r + 0.05) {
+          canopy(rim_c, rim_r)) {
         kc = rim_c;
         m.radius = rim_r;
       }
@@ -399,7 +402,7 @@ StructureModel fit_with_spread(const std::vector<Eigen::Vector2d>& cluster, cons
       if (config.canopy_robust_iterations > 0 && m.radius <= config.canopy_robust_max_radius) {
         robust_kasa_circle(cluster, config.canopy_robust_iterations, config.circle_threshold, kc,
                            m.radius, rc, rr);
-        if (rr <= config.canopy_radius_max && behind(rc) && (rc - mean).norm() <= rr + 0.05) {
+        if (canopy(rc, rr)) {
           m.centre = rc;
           m.radius = rr;
         }

@@ -168,8 +168,13 @@ struct BestQuadratic {
   double votes = 0.0, cost = 1e18;
   int count = 0;  // its inliers
   Eigen::Vector3d q = Eigen::Vector3d::Zero();
+  // More votes, or as many and the smaller summed residual.
+  bool outvotes(const BestQuadratic& o) const {
+    return votes > o.votes + 1e-9 || (votes > o.votes - 1e-9 && cost < o.cost);
+  }
   void offer(double v, double c, int k, const Eigen::Vector3d& cand) {
-    if (v > votes + 1e-9 || (v > votes - 1e-9 && c < cost)) *this = {v, c, k, cand};
+    const BestQuadratic b{v, c, k, cand};
+    if (b.outvotes(*this)) *this = b;
   }
 };
 
@@ -197,11 +202,7 @@ BestQuadratic most_points_among_ties(const std::vector<ScoredQuadratic>& all,
   BestQuadratic pick = best;
   for (const ScoredQuadratic& k : all) {
     if ((admitted_only && !k.admitted) || k.q.votes < floor) continue;
-    const bool more =
-        k.q.count > pick.count ||
-        (k.q.count == pick.count && (k.q.votes > pick.votes + 1e-9 ||
-                                     (k.q.votes > pick.votes - 1e-9 && k.q.cost < pick.cost)));
-    if (more) pick = k.q;
+    if (k.q.count > pick.count || (k.q.count == pick.count && k.q.outvotes(pick))) pick = k.q;
   }
   return pick;
 }
