@@ -212,8 +212,16 @@ QuadraticSearch search_quadratics(const ConsensusPoints& c, double max_curvature
   QuadraticSearch out;
   const std::vector<Eigen::Vector2d>& r = c.r;
   const std::size_t n = r.size();
-  std::vector<ScoredQuadratic> scored;  // only for the ties
-  if (tie > 0.0 && n >= 3) scored.reserve(n * (n - 1) * (n - 2) / 6);
+  // Only for the ties: the quadratics that may still come within `tie` of
+  // a winner. The winners' votes only grow, so a quadratic below (1 - tie)
+  // of a running best can never be a tie; dropping those keeps a short list
+  // (every triple's score was up to 9880 entries, 550 kB, at 40 points).
+  std::vector<ScoredQuadratic> scored;
+  std::size_t prune_at = 64;
+  auto may_tie = [&](const ScoredQuadratic& k) {
+    return k.q.votes >= (1.0 - tie) * out.any.votes ||
+           (k.admitted && k.q.votes >= (1.0 - tie) * out.with_prior.votes);
+  };
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
       for (std::size_t k = j + 1; k < n; ++k) {
@@ -237,7 +245,17 @@ QuadraticSearch search_quadratics(const ConsensusPoints& c, double max_curvature
         const bool admitted = prior && prior->admits(q);
         out.any.offer(votes, cost, count, q);
         if (admitted) out.with_prior.offer(votes, cost, count, q);
-        if (tie > 0.0) scored.push_back({{votes, cost, count, q}, admitted});
+        if (tie > 0.0) {
+          const ScoredQuadratic k{{votes, cost, count, q}, admitted};
+          if (may_tie(k)) scored.push_back(k);
+          if (scored.size() >= prune_at) {
+            // Stable: the tie rule keeps the first of equals, as over all triples.
+            scored.erase(std::remove_if(scored.begin(), scored.end(),
+                                        [&](const auto& e) { return !may_tie(e); }),
+                         scored.end());
+            prune_at = std::max<std::size_t>(64, 2 * scored.size());
+          }
+        }
       }
     }
   }
