@@ -53,6 +53,7 @@ model:
   canopy_robust_max_radius: 0.3 # m: larger blobs keep the plain Kasa fit
   canopy_envelope_bin_deg: 20.0 # deg, > 0: canopy circle through the outermost hit of each sector (its rim, not the crescent of hits inside it: foliage-2d 13.39 -> 11.47 cm); 0: off; 2D sensors only
   canopy_envelope_min_radius: 0.0 # m: smaller blobs keep their first circle (0.3: only dense canopies)
+  canopy_slice_3d: 0.0   # m, > 0 (3D): a canopy blob's circles share one centre, one radius per slice this tall; 0: off (measured mixed, docs/perception.md "Session 17")
   line_threshold: 0.05   # m
   segment_sample: 0.15   # m between edge points along a segment
   split_max_segments: 4  # corners: a long cluster of straight faces (L, U) -> one segment per face; 0: off

@@ -340,3 +340,49 @@ TEST(Models, CanopyCircleIsFittedThroughItsRimNotTheCrescentOfHits) {
   EXPECT_LT((m.centre - c).norm(), 0.01);
   EXPECT_NEAR(m.radius, radius, 0.03);
 }
+
+// A 3D band holds a canopy's base: horizontal sections whose radius grows
+// with height (arc-3d's canopy: 0.25 m at 0.6 m, 0.53 m at 0.8 m), each seen
+// on its near side. Stacked into one 2D blob they are a thick crescent, and
+// one circle through it sits towards the robot; circles that share a centre,
+// one radius per slice (model.canopy_slice_3d), find the trunk's axis.
+TEST(Models, ConcentricSlicesFindTheAxisOfAStackOfCanopySections) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  const Eigen::Vector2d c(5.0, 1.5);
+  std::vector<Eigen::Vector2d> pts;
+  std::vector<double> heights;
+  for (double z = 0.6; z <= 0.801; z += 0.025) {
+    const double u = (z - 1.55) / 1.0, radius = 0.8 * std::sqrt(1.0 - u * u);
+    for (double sx = 2.0; sx <= 8.0; sx += 0.5) {  // the robot's path along y = 0
+      const Eigen::Vector2d to = c - Eigen::Vector2d(sx, 0.0);
+      const double half = std::asin(radius / to.norm()), base = std::atan2(to.y(), to.x());
+      for (double a = base - half; a <= base + half; a += 0.01) {
+        const Eigen::Vector2d dir(std::cos(a), std::sin(a));
+        const double along = to.dot(dir), off2 = to.squaredNorm() - along * along;
+        if (off2 >= radius * radius) continue;
+        pts.push_back(Eigen::Vector2d(sx, 0.0) +
+                      (along - std::sqrt(radius * radius - off2) + noise(rng)) * dir);
+        heights.push_back(z);
+      }
+    }
+  }
+  ASSERT_GT(pts.size(), 500u);
+  const Eigen::Vector2d sensor(5.0, 0.0);
+  ep::ModelConfig stacked, sliced;
+  stacked.canopy_envelope_bin_deg = sliced.canopy_envelope_bin_deg = 0.0;  // as in 3D
+  sliced.canopy_slice_3d = 0.05;
+  const auto before = ep::fit_structures(pts, sensor, stacked, &heights);
+  ASSERT_EQ(before.size(), 1u);
+  ASSERT_EQ(before[0].kind, ep::StructureModel::Kind::Trunk);
+  ASSERT_FALSE(before[0].circle_fitted);
+  // Measured: 6.3 cm towards the robot, radius 0.40 m; sliced 0.3 cm, 0.528 m.
+  EXPECT_GT(c.y() - before[0].centre.y(), 0.05) << "the stacked blob's bias this test is about";
+  const auto m = ep::fit_structures(pts, sensor, sliced, &heights);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_LT((m[0].centre - c).norm(), 0.015);
+  EXPECT_NEAR(m[0].radius, 0.53, 0.03);  // the widest slice's
+  // Without heights (a 2D sensor) the knob does nothing.
+  const auto flat = ep::fit_structures(pts, sensor, sliced);
+  EXPECT_EQ(flat[0].centre, before[0].centre);
+}

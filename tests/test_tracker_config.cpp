@@ -155,5 +155,9 @@ TEST(TrackerConfig, ErrorsNameTheField) {
   EXPECT_THAT(error_of("model: {canopy_envelope_min_radius: .nan}\n"),
               HasSubstr("model.canopy_envelope_min_radius"));
   EXPECT_EQ(error_of("model: {canopy_envelope_bin_deg: 0}\n"), "");
+  EXPECT_THAT(error_of("model: {canopy_slice_3d: 0.01}\n"), HasSubstr("model.canopy_slice_3d"));
+  EXPECT_THAT(error_of("model: {canopy_slice_3d: -0.05}\n"), HasSubstr("model.canopy_slice_3d"));
+  EXPECT_THAT(error_of("model: {canopy_slice_3d: .inf}\n"), HasSubstr("model.canopy_slice_3d"));
+  EXPECT_EQ(error_of("model: {canopy_slice_3d: 0.05}\n"), "");
   EXPECT_EQ(error_of(""), "");
 }

@@ -107,6 +107,7 @@ constexpr Key<Model> kModelKeys[] = {
     {"canopy_robust_max_radius", &Model::canopy_robust_max_radius},
     {"canopy_envelope_bin_deg", &Model::canopy_envelope_bin_deg},
     {"canopy_envelope_min_radius", &Model::canopy_envelope_min_radius},
+    {"canopy_slice_3d", &Model::canopy_slice_3d},
     {"line_threshold", &Model::line_threshold},
     {"segment_sample", &Model::segment_sample},
     {"split_max_segments", &Model::split_max_segments},
@@ -241,6 +242,10 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
             "must be 0 (off) or in [1, 36] deg");
     require(r, m, "model.canopy_envelope_min_radius", c.model.canopy_envelope_min_radius >= 0.0,
             "must be >= 0 m");
+    // Each slice needs 3 points of a blob: thinner than 2 cm holds none.
+    const double slice = c.model.canopy_slice_3d;
+    require(r, m, "model.canopy_slice_3d", slice == 0.0 || (slice >= 0.02 && slice <= 0.5),
+            "must be 0 (off) or in [0.02, 0.5] m");
     require(r, m, "model.segment_sample", c.model.segment_sample > 0.0, "must be > 0");
     require(r, m, "model.split_max_segments", c.model.split_max_segments >= 0,
             "must be >= 0 (0: no split)");

@@ -1,18 +1,19 @@
 // A structure model per cluster: RANSAC circle (PCL) for trunks and posts,
 // RANSAC line for walls, boxes and hedges; clusters made of several straight
 // faces (corners) split into one segment per face by sequential RANSAC lines.
-#include <algorithm>
-#include <cmath>
-#include <cstring>
-#include <numeric>
-#include <unordered_map>
-
-#include <Eigen/Eigenvalues>
 #include <pcl/ModelCoefficients.h>
 #include <pcl/point_types.h>
 #include <pcl/sample_consensus/method_types.h>
 #include <pcl/sample_consensus/model_types.h>
 #include <pcl/segmentation/sac_segmentation.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <numeric>
+#include <unordered_map>
 
 #include "edgetrack/perception/segmentation.hpp"
 
@@ -348,9 +349,100 @@ bool rim_circle(const std::vector<Eigen::Vector2d>& pts, double bin_deg, Eigen::
   return true;
 }
 
+// Kasa's fit of circles that share one centre, one radius per height slice
+// (x^2 + y^2 + D x + E y + F_k = 0): a canopy is a body of revolution round
+// its trunk, so a 3D band's sections of different radii still agree on the
+// centre. Each slice's F_k is eliminated by centring its x, y and x^2 + y^2
+// on the slice's means, which leaves a 2x2 system for D, E. Slices with
+// fewer than 3 points are left out. `radius`: the widest slice's.
+bool concentric_kasa(const std::vector<Eigen::Vector2d>& pts, const std::vector<int>& slice,
+                     const std::vector<int>& use, Eigen::Vector2d& centre, double& radius) {
+  struct Mean {
+    int n = 0;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();  // x, y, x^2 + y^2
+  };
+  if (use.size() < 3) return false;
+  const Eigen::Vector2d o = pts[static_cast<std::size_t>(use.front())];  // shift for conditioning
+  std::map<int, Mean> means;
+  auto row = [&](int i) {
+    const Eigen::Vector2d p = pts[static_cast<std::size_t>(i)] - o;
+    return Eigen::Vector3d(p.x(), p.y(), p.squaredNorm());
+  };
+  for (int i : use) {
+    Mean& m = means[slice[static_cast<std::size_t>(i)]];
+    ++m.n;
+    m.sum += row(i);
+  }
+  Eigen::Matrix2d a = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d b = Eigen::Vector2d::Zero();
+  int used = 0;
+  for (int i : use) {
+    const Mean& m = means[slice[static_cast<std::size_t>(i)]];
+    if (m.n < 3) continue;
+    const Eigen::Vector3d d = row(i) - m.sum / m.n;
+    a += d.head<2>() * d.head<2>().transpose();
+    b -= d.head<2>() * d.z();
+    ++used;
+  }
+  if (used < 3 || !(a.determinant() > 1e-12 * std::max(1.0, a.trace() * a.trace()))) return false;
+  const Eigen::Vector2d de = a.ldlt().solve(b);
+  if (!de.allFinite()) return false;
+  const Eigen::Vector2d c = -0.5 * de;
+  double r2 = 0.0;
+  for (const auto& [k, m] : means) {
+    if (m.n < 3) continue;
+    const Eigen::Vector3d mu = m.sum / m.n;
+    r2 = std::max(r2, c.squaredNorm() + mu.z() + de.dot(mu.head<2>()));
+  }
+  if (!(r2 > 0.0)) return false;
+  centre = o + c;
+  radius = std::sqrt(r2);
+  return true;
+}
+
+// concentric_kasa through each slice's rim: the outermost point (from the
+// centre) of each `bin_deg` sector of each slice, twice, as rim_circle does
+// for one slice. bin_deg <= 0: through all points.
+bool concentric_canopy(const std::vector<Eigen::Vector2d>& pts, const std::vector<double>& heights,
+                       double slice_height, double bin_deg, Eigen::Vector2d& centre,
+                       double& radius) {
+  std::vector<int> slice(pts.size()), all(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    slice[i] = static_cast<int>(std::floor(heights[i] / slice_height));
+    all[i] = static_cast<int>(i);
+  }
+  Eigen::Vector2d c;
+  double r = 0.0;
+  if (!concentric_kasa(pts, slice, all, c, r)) return false;
+  if (bin_deg > 0.0) {
+    const int sectors = static_cast<int>(std::clamp(std::ceil(360.0 / bin_deg), 1.0, 3600.0));
+    std::map<std::pair<int, int>, std::pair<int, double>>
+        outermost;  // (slice, sector) -> point, reach
+    std::vector<int> rim;
+    for (int round = 0; round < 2; ++round) {
+      outermost.clear();
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        const Eigen::Vector2d v = pts[i] - c;
+        const double turn = (std::atan2(v.y(), v.x()) + M_PI) / (2.0 * M_PI);  // [0, 1]
+        const int k = std::clamp(static_cast<int>(turn * sectors), 0, sectors - 1);
+        const double d = v.norm();
+        auto [it, fresh] = outermost.try_emplace({slice[i], k}, static_cast<int>(i), d);
+        if (!fresh && d > it->second.second) it->second = {static_cast<int>(i), d};
+      }
+      rim.clear();
+      for (const auto& [key, best] : outermost) rim.push_back(best.first);
+      if (rim.size() < 5 || !concentric_kasa(pts, slice, rim, c, r)) return false;
+    }
+  }
+  centre = c;
+  radius = r;
+  return true;
+}
+
 // sp: spread(cluster), cluster not empty.
 StructureModel fit_with_spread(const std::vector<Eigen::Vector2d>& cluster, const Spread& sp,
-                               const Eigen::Vector2d& sensor, const ModelConfig& config) {
+                               const Eigen::Vector2d& sensor, const ModelConfig& config,
+                               const std::vector<double>* heights) {
   StructureModel m;
   m.support = static_cast<int>(cluster.size());
   const Eigen::Vector2d& mean = sp.mean;
@@ -390,9 +482,17 @@ StructureModel fit_with_spread(const std::vector<Eigen::Vector2d>& cluster, cons
       // trunk's (a canopy is centred on its trunk), best seen on its rim.
       Eigen::Vector2d rim_c = kc;
       double rim_r = m.radius;
-      if (config.canopy_envelope_bin_deg > 0.0 && m.radius >= config.canopy_envelope_min_radius &&
-          rim_circle(cluster, config.canopy_envelope_bin_deg, rim_c, rim_r) &&
-          canopy(rim_c, rim_r)) {
+      if (heights && config.canopy_slice_3d > 0.0) {
+        if (concentric_canopy(cluster, *heights, config.canopy_slice_3d,
+                              config.canopy_envelope_bin_deg, rim_c, rim_r) &&
+            canopy(rim_c, rim_r)) {
+          kc = rim_c;
+          m.radius = rim_r;
+        }
+      } else if (config.canopy_envelope_bin_deg > 0.0 &&
+                 m.radius >= config.canopy_envelope_min_radius &&
+                 rim_circle(cluster, config.canopy_envelope_bin_deg, rim_c, rim_r) &&
+                 canopy(rim_c, rim_r)) {
         kc = rim_c;
         m.radius = rim_r;
       }
@@ -439,7 +539,8 @@ StructureModel fit_with_spread(const std::vector<Eigen::Vector2d>& cluster, cons
 }  // namespace
 
 std::vector<StructureModel> fit_structures(const std::vector<Eigen::Vector2d>& cluster,
-                                           const Eigen::Vector2d& sensor, const ModelConfig& config) {
+                                           const Eigen::Vector2d& sensor, const ModelConfig& config,
+                                           const std::vector<double>* heights) {
   if (cluster.empty()) return {StructureModel{}};
   const Spread sp = spread(cluster);  // one PCA for the split test and the model
   // Only clusters too thick for one segment: a thin one (a wall, a hedge
@@ -455,13 +556,13 @@ std::vector<StructureModel> fit_structures(const std::vector<Eigen::Vector2d>& c
       }
     }
   }
-  return {fit_with_spread(cluster, sp, sensor, config)};
+  return {fit_with_spread(cluster, sp, sensor, config, heights)};
 }
 
 StructureModel fit_structure(const std::vector<Eigen::Vector2d>& cluster, const Eigen::Vector2d& sensor,
                              const ModelConfig& config) {
   if (cluster.empty()) return {};
-  return fit_with_spread(cluster, spread(cluster), sensor, config);
+  return fit_with_spread(cluster, spread(cluster), sensor, config, nullptr);
 }
 
 }  // namespace edgetrack::perception

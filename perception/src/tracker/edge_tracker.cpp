@@ -246,8 +246,8 @@ QuadraticSearch search_quadratics(const ConsensusPoints& c, double max_curvature
         out.any.offer(votes, cost, count, q);
         if (admitted) out.with_prior.offer(votes, cost, count, q);
         if (tie > 0.0) {
-          const ScoredQuadratic k{{votes, cost, count, q}, admitted};
-          if (may_tie(k)) scored.push_back(k);
+          const ScoredQuadratic candidate{{votes, cost, count, q}, admitted};
+          if (may_tie(candidate)) scored.push_back(candidate);
           if (scored.size() >= prune_at) {
             // Stable: the tie rule keeps the first of equals, as over all triples.
             scored.erase(std::remove_if(scored.begin(), scored.end(),
@@ -844,6 +844,8 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
   // each cluster's voxels (a circle on a 10 cm trunk needs them).
   std::vector<Eigen::Vector2d> xy;                    // what is clustered
   std::vector<std::vector<Eigen::Vector2d>> members;  // raw points behind each xy
+  std::vector<std::vector<double>> member_z;          // their heights, for canopy slices (3D)
+  const bool heights = sensor_3d_ && config_.model.canopy_slice_3d > 0.0;
   const Eigen::Vector3d robot_xyz(base.x, base.y, base.z);
   if (config_.accumulate) {
     map_.insert(pts, origin);
@@ -858,6 +860,7 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
       if (fresh) {
         xy.emplace_back(v.mean.x(), v.mean.y());
         members.emplace_back();
+        member_z.emplace_back();
         weight.push_back(1.0);
       } else {
         const std::size_t k = it->second;
@@ -866,12 +869,17 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
       }
       auto& raw = members[it->second];
       for (const auto& p : v.raw) raw.emplace_back(p.x(), p.y());
+      if (heights) {
+        auto& z = member_z[it->second];
+        for (const auto& p : v.raw) z.push_back(p.z());
+      }
     }
   } else {
     for (const auto& p : pts) {
       const Eigen::Vector2d q(p.x(), p.y());
       xy.push_back(q);
       members.push_back({q});
+      if (heights) member_z.push_back({static_cast<double>(p.z())});
     }
   }
   out.times.map = ms_since(clock);
@@ -882,11 +890,17 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
   out.times.cluster = ms_since(clock);
   std::vector<StructureModel> models;
   std::vector<Eigen::Vector2d> cluster_pts;
+  std::vector<double> cluster_z;
   for (const auto& idx : clusters) {
     cluster_pts.clear();
+    cluster_z.clear();
     for (int i : idx) {
       const auto& m = members[static_cast<std::size_t>(i)];
       cluster_pts.insert(cluster_pts.end(), m.begin(), m.end());
+      if (heights) {
+        const auto& z = member_z[static_cast<std::size_t>(i)];
+        cluster_z.insert(cluster_z.end(), z.begin(), z.end());
+      }
     }
     // RANSAC cost grows with the points; a few hundred describe a trunk.
     const auto max_model =
@@ -894,13 +908,19 @@ EdgeEstimate EdgeTracker::estimate(const ScanInput& in) {
     if (cluster_pts.size() > max_model) {
       const double stride = static_cast<double>(cluster_pts.size()) / static_cast<double>(max_model);
       for (std::size_t k = 0; k < max_model; ++k) {
-        cluster_pts[k] = cluster_pts[static_cast<std::size_t>(static_cast<double>(k) * stride)];
+        const auto from = static_cast<std::size_t>(static_cast<double>(k) * stride);
+        cluster_pts[k] = cluster_pts[from];
+        if (heights) cluster_z[k] = cluster_z[from];
       }
       cluster_pts.resize(max_model);
+      if (heights) cluster_z.resize(max_model);
     }
     // Segments across the travel direction are the selection's business
     // (a corner may continue the structure, a branch may not).
-    for (StructureModel& m : fit_structures(cluster_pts, origin.head<2>(), config_.model)) models.push_back(std::move(m));
+    for (StructureModel& m : fit_structures(cluster_pts, origin.head<2>(), config_.model,
+                                            heights ? &cluster_z : nullptr)) {
+      models.push_back(std::move(m));
+    }
   }
   std::vector<Eigen::Vector2d> candidates;
   for (const auto& m : models) candidates.insert(candidates.end(), m.edge_points.begin(), m.edge_points.end());

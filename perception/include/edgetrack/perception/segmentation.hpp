@@ -105,6 +105,9 @@ struct ModelConfig {
   // m: only blobs whose first circle is at least this large (0.3: dense
   // canopies, not a thin canopy's 0.2 m ring round its trunk).
   double canopy_envelope_min_radius = 0.0;
+  // m; > 0 and heights given (3D): a canopy blob's circle is one centre
+  // shared by horizontal slices this tall, each with its own radius.
+  double canopy_slice_3d = 0.0;
   double line_threshold = 0.05;     // m, line inlier distance
   double segment_sample = 0.15;     // m between edge points along a segment
   // Corners. A cluster longer than trunk_max_extent and too thick for one
@@ -137,7 +140,10 @@ StructureModel fit_structure(const std::vector<Eigen::Vector2d>& cluster, const 
 
 // The models of one cluster: several segments when it is made of straight
 // faces meeting at corners (split above), else the one of fit_structure.
+// `heights` (3D sensors, optional): one per point, m, for canopy_slice_3d.
 std::vector<StructureModel> fit_structures(const std::vector<Eigen::Vector2d>& cluster,
-                                           const Eigen::Vector2d& sensor, const ModelConfig& config = {});
+                                           const Eigen::Vector2d& sensor,
+                                           const ModelConfig& config = {},
+                                           const std::vector<double>* heights = nullptr);
 
 }  // namespace edgetrack::perception
