@@ -55,6 +55,7 @@ model:
   canopy_envelope_min_radius: 0.0 # m: smaller blobs keep their first circle (0.3: only dense canopies)
   canopy_slice_3d: 0.0   # m, > 0 (3D): a canopy blob's circles share one centre, one radius per slice this tall; 0: off (measured mixed, docs/perception.md "Session 17")
   line_threshold: 0.05   # m
+  segment_min_inliers: 0.5  # fraction of a long thin cluster within line_threshold of its line for a segment; below, a blob (merged canopies: foliage-2d 11.47 -> 8.97 cm); 0: every one; 2D sensors only
   segment_sample: 0.15   # m between edge points along a segment
   split_max_segments: 4  # corners: a long cluster of straight faces (L, U) -> one segment per face; 0: off
   split_min_length: 0.8  # m, shortest face kept

@@ -341,6 +341,47 @@ TEST(Models, CanopyCircleIsFittedThroughItsRimNotTheCrescentOfHits) {
   EXPECT_NEAR(m.radius, radius, 0.03);
 }
 
+// Canopies merged into one cluster (foliage-2d: 1.5 m apart, sections of
+// 0.55-0.83 m at the scan height) show a long, thin, wavy near face. As a
+// segment its edge points lay on that face, a canopy's radius towards the
+// robot; a line explains few of its points, so it is a blob now
+// (model.segment_min_inliers), centred behind the face. A wall as noisy as
+// a scan stays a segment.
+TEST(Models, MergedCanopiesAreNoSegmentButAWallIs) {
+  std::mt19937 rng(3);
+  std::exponential_distribution<double> depth(1.0 / 0.1);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  const double row = 2.2, radius = 0.7;
+  std::vector<Eigen::Vector2d> canopies, wall;
+  for (double tree : {3.5, 5.0, 6.5}) {
+    // The near side of each disc, facing the robot's path along y = 0.
+    for (double a = -0.5 * M_PI - 1.0; a <= -0.5 * M_PI + 1.0; a += 0.01) {
+      const double r = radius - depth(rng) + noise(rng);
+      canopies.emplace_back(tree + r * std::cos(a), row + r * std::sin(a));
+    }
+  }
+  for (double x = 3.0; x <= 7.0; x += 0.01) wall.emplace_back(x, row + noise(rng));
+  const Eigen::Vector2d sensor(5.0, 0.0);
+  ep::ModelConfig any_face;
+  any_face.segment_min_inliers = 0.0;
+  const auto face = ep::fit_structures(canopies, sensor, any_face);
+  ASSERT_EQ(face.size(), 1u);
+  ASSERT_EQ(face[0].kind, ep::StructureModel::Kind::Segment) << "the case: a long thin cluster";
+  double mean_y = 0.0;
+  for (const auto& p : face[0].edge_points)
+    mean_y += p.y() / static_cast<double>(face[0].edge_points.size());
+  const auto blob = ep::fit_structures(canopies, sensor);
+  // Measured: the face's edge points 0.59 m towards the robot; the blob's
+  // centre (the centroid pushed back: no circle round three arcs) 0.31 m.
+  EXPECT_GT(row - mean_y, 0.4);
+  ASSERT_EQ(blob.size(), 1u);
+  EXPECT_EQ(blob[0].kind, ep::StructureModel::Kind::Trunk);
+  EXPECT_LT(row - blob[0].centre.y(), row - mean_y - 0.2);
+  const auto w = ep::fit_structures(wall, sensor);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0].kind, ep::StructureModel::Kind::Segment);
+}
+
 // A 3D band holds a canopy's base: horizontal sections whose radius grows
 // with height (arc-3d's canopy: 0.25 m at 0.6 m, 0.53 m at 0.8 m), each seen
 // on its near side. Stacked into one 2D blob they are a thick crescent, and

@@ -370,12 +370,16 @@ TEST(ImplausibleEdge, BackwardsWrongSideOrTooSharpAreNamed) {
 
 // The canopy rim is a 2D scan's: a 3D band stacks canopy sections of
 // different radii (arc-3d 5.71 -> 12.43 cm with it), so a 3D tracker turns
-// it off whatever the configuration says.
-TEST(EdgeTracker, TheCanopyRimIsForTwoDimensionalScansOnly) {
+// it off whatever the configuration says. So is the straightness test of
+// a segment: the band's merged canopy bases are nearer the row as faces.
+TEST(EdgeTracker, TheCanopyRimAndTheStraightSegmentAreForTwoDimensionalScansOnly) {
   ep::TrackerConfig config;
   config.model.canopy_envelope_bin_deg = 20.0;
   EXPECT_DOUBLE_EQ(ep::EdgeTracker(config, {}, false).config().model.canopy_envelope_bin_deg, 20.0);
   EXPECT_DOUBLE_EQ(ep::EdgeTracker(config, {}, true).config().model.canopy_envelope_bin_deg, 0.0);
+  // Likewise the straightness test of a segment (model.segment_min_inliers).
+  EXPECT_DOUBLE_EQ(ep::EdgeTracker(config, {}, false).config().model.segment_min_inliers, 0.5);
+  EXPECT_DOUBLE_EQ(ep::EdgeTracker(config, {}, true).config().model.segment_min_inliers, 0.0);
 }
 
 // validity.end_step_tolerance: where the points keep the row's rhythm, a
@@ -620,6 +624,27 @@ TEST(EdgeTracker, WithoutAMajorityPointsFarOffThePreviousEdgeStayOutOfTheFit) {
   EXPECT_GE(e.valid_fraction, 0.98);
   EXPECT_LE(e.max_y, 0.2);
   EXPECT_LE(e.rms_y, 0.06);
+}
+
+// rows-foliage: canopies from 0.3 m, 1.5 m apart, merge into clusters whose
+// long, thin, wavy near face was taken for a segment (a hedge's or a
+// wall's), its edge points a canopy's radius towards the robot. A line
+// explains few of such a face's points: model.segment_min_inliers makes it
+// a blob.
+TEST(EdgeTracker, MergedCanopiesDoNotBecomeAFaceOfTheRow) {
+  const Recorded rec = record("rows-foliage", 20.0);
+  ep::TrackerConfig faces;
+  faces.model.segment_min_inliers = 0.0;
+  const Errors before = run(rec, ep::Method::EdgeTrack, faces);
+  ASSERT_GE(before.max_y, 0.35) << "no face pulls the edge any more: the case is gone";
+  const Errors e = run(rec, ep::Method::EdgeTrack);
+  // Measured on these 20 m: as faces 20.3 cm RMS, 47.4 cm max, mean +16.1
+  // cm (towards the robot); as blobs 10.9, 24.8, +9.9 cm; valid 99.6 %
+  // both. The rest is the canopies' own bias (README: heavy foliage).
+  EXPECT_GE(e.valid_fraction, 0.98);
+  EXPECT_LE(e.rms_y, 0.15);
+  EXPECT_LE(e.max_y, 0.35);
+  EXPECT_LT(e.mean_y, before.mean_y - 0.03);
 }
 
 // The row is static in odom: blending the previous state, carried along the

@@ -159,5 +159,10 @@ TEST(TrackerConfig, ErrorsNameTheField) {
   EXPECT_THAT(error_of("model: {canopy_slice_3d: -0.05}\n"), HasSubstr("model.canopy_slice_3d"));
   EXPECT_THAT(error_of("model: {canopy_slice_3d: .inf}\n"), HasSubstr("model.canopy_slice_3d"));
   EXPECT_EQ(error_of("model: {canopy_slice_3d: 0.05}\n"), "");
+  EXPECT_THAT(error_of("model: {segment_min_inliers: 1.5}\n"),
+              HasSubstr("model.segment_min_inliers"));
+  EXPECT_THAT(error_of("model: {segment_min_inliers: -0.1}\n"),
+              HasSubstr("model.segment_min_inliers"));
+  EXPECT_EQ(error_of("model: {segment_min_inliers: 0}\n"), "");
   EXPECT_EQ(error_of(""), "");
 }

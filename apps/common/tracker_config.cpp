@@ -109,6 +109,7 @@ constexpr Key<Model> kModelKeys[] = {
     {"canopy_envelope_min_radius", &Model::canopy_envelope_min_radius},
     {"canopy_slice_3d", &Model::canopy_slice_3d},
     {"line_threshold", &Model::line_threshold},
+    {"segment_min_inliers", &Model::segment_min_inliers},
     {"segment_sample", &Model::segment_sample},
     {"split_max_segments", &Model::split_max_segments},
     {"split_min_length", &Model::split_min_length},
@@ -247,6 +248,9 @@ perception::TrackerConfig parse_tracker_config(const std::string& yaml_text,
     require(r, m, "model.canopy_slice_3d", slice == 0.0 || (slice >= 0.02 && slice <= 0.5),
             "must be 0 (off) or in [0.02, 0.5] m");
     require(r, m, "model.segment_sample", c.model.segment_sample > 0.0, "must be > 0");
+    require(r, m, "model.segment_min_inliers",
+            c.model.segment_min_inliers >= 0.0 && c.model.segment_min_inliers <= 1.0,
+            "must be in [0, 1] (0: every long thin cluster is a segment)");
     require(r, m, "model.split_max_segments", c.model.split_max_segments >= 0,
             "must be >= 0 (0: no split)");
     require(r, m, "model.split_min_length", c.model.split_min_length > 0.0, "must be > 0");

@@ -454,9 +454,23 @@ StructureModel fit_with_spread(const std::vector<Eigen::Vector2d>& cluster, cons
     hi = std::max(hi, t);
   }
 
-  // A segment (wall, box, hedge face) is long AND thin; anything else is a
-  // trunk, a post or a tree's blob of hits.
-  if (hi - lo <= config.trunk_max_extent || thinness(sp) > config.segment_max_thickness_ratio) {
+  // A segment (wall, box, hedge face) is long AND thin, and straight: the
+  // near faces of canopies merged into one cluster are long and thin too,
+  // but a line explains few of their points, and their edge is the trunks
+  // behind them, not the face. Anything else is a trunk, a post or a
+  // tree's blob of hits.
+  bool segment =
+      hi - lo > config.trunk_max_extent && thinness(sp) <= config.segment_max_thickness_ratio;
+  pcl::ModelCoefficients line;
+  pcl::PointIndices line_in;
+  bool line_ok = false;
+  if (segment) {
+    line_ok = ransac(cluster, pcl::SACMODEL_LINE, config.line_threshold, 0, 0, line, line_in) &&
+              line.values.size() == 6;
+    const double explained = line_ok ? static_cast<double>(line_in.indices.size()) : 0.0;
+    segment = explained >= config.segment_min_inliers * static_cast<double>(cluster.size());
+  }
+  if (!segment) {
     m.kind = StructureModel::Kind::Trunk;
     const double depth_of_mean = (mean - sensor).norm();
     auto behind = [&](const Eigen::Vector2d& c) { return (c - sensor).norm() >= depth_of_mean - 0.02; };
@@ -519,12 +533,10 @@ StructureModel fit_with_spread(const std::vector<Eigen::Vector2d>& cluster, cons
   }
 
   m.kind = StructureModel::Kind::Segment;
-  pcl::ModelCoefficients c;
-  pcl::PointIndices in;
   Eigen::Vector2d origin = mean, dir = axis;
-  if (ransac(cluster, pcl::SACMODEL_LINE, config.line_threshold, 0, 0, c, in) && c.values.size() == 6) {
-    origin = {c.values[0], c.values[1]};
-    dir = Eigen::Vector2d(c.values[3], c.values[4]).normalized();
+  if (line_ok) {
+    origin = {line.values[0], line.values[1]};
+    dir = Eigen::Vector2d(line.values[3], line.values[4]).normalized();
   }
   lo = 1e9;
   hi = -1e9;

@@ -414,6 +414,10 @@ EdgeTracker::EdgeTracker(const TrackerConfig& config, const data::Pose3& sensor_
     // The band stacks canopy sections of different radii: their outer rim
     // is the widest section's, not a circle (arc-3d 5.71 -> 12.43 cm with it).
     config_.model.canopy_envelope_bin_deg = 0.0;
+    // The band's merged canopy bases are nearer the row as faces than as
+    // blobs (session 17: arc-3d 5.85 -> 7.22 cm, foliage-3d 52.6 -> 78.5 cm
+    // with the straightness test).
+    config_.model.segment_min_inliers = 0.0;
   }
   map_ = fusion::LocalMap(config_.map);
 }

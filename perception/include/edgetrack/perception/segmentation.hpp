@@ -109,6 +109,17 @@ struct ModelConfig {
   // shared by horizontal slices this tall, each with its own radius.
   double canopy_slice_3d = 0.0;
   double line_threshold = 0.05;     // m, line inlier distance
+  // Fraction of a long thin cluster's points within line_threshold of its
+  // RANSAC line for it to be a segment; below, it is fitted as a blob (a
+  // circle round the trunks behind it, or its centroid pushed back).
+  // Canopies merged into one cluster have a long, thin, wavy near face: as
+  // a segment, its edge points lay 0.3 m towards the robot (foliage-2d
+  // 11.47 -> 8.97 cm, max 46.8 -> 19.0 cm; docs/perception.md "Session
+  // 17"). Walls and boxes are straight to the range noise; at 0.6 a real
+  // wall's scans moved by 0.4 deg. 0: every long thin cluster is a segment.
+  // 2D sensors only: in 3D the band's merged canopy bases are nearer the
+  // row as faces (EdgeTracker sets 0 there).
+  double segment_min_inliers = 0.5;
   double segment_sample = 0.15;     // m between edge points along a segment
   // Corners. A cluster longer than trunk_max_extent and too thick for one
   // segment (a box's face and its side, a wall round a corner: an L or a U) is
