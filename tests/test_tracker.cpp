@@ -636,11 +636,13 @@ TEST(EdgeTracker, MergedCanopiesDoNotBecomeAFaceOfTheRow) {
   ep::TrackerConfig faces;
   faces.model.segment_min_inliers = 0.0;
   const Errors before = run(rec, ep::Method::EdgeTrack, faces);
-  ASSERT_GE(before.max_y, 0.35) << "no face pulls the edge any more: the case is gone";
+  ASSERT_GE(before.max_y, 0.25) << "no face pulls the edge any more: the case is gone";
   const Errors e = run(rec, ep::Method::EdgeTrack);
   // Measured on these 20 m: as faces 20.3 cm RMS, 47.4 cm max, mean +16.1
   // cm (towards the robot); as blobs 10.9, 24.8, +9.9 cm; valid 99.6 %
-  // both. The rest is the canopies' own bias (README: heavy foliage).
+  // both. Under clang -O1 (sibling scans, scripts/test_sanitize.sh) 16.9 /
+  // 31.3 cm as faces, 9.2 / 16.6 cm as blobs. The rest is the canopies'
+  // own bias (README: heavy foliage).
   EXPECT_GE(e.valid_fraction, 0.98);
   EXPECT_LE(e.rms_y, 0.15);
   EXPECT_LE(e.max_y, 0.35);
