@@ -393,7 +393,7 @@ TEST(Models, ConcentricSlicesFindTheAxisOfAStackOfCanopySections) {
   const Eigen::Vector2d c(5.0, 1.5);
   std::vector<Eigen::Vector2d> pts;
   std::vector<double> heights;
-  for (double z = 0.6; z <= 0.801; z += 0.025) {
+  for (double z = 0.6125; z <= 0.8; z += 0.025) {  // off the 0.05 m slice boundaries
     const double u = (z - 1.55) / 1.0, radius = 0.8 * std::sqrt(1.0 - u * u);
     for (double sx = 2.0; sx <= 8.0; sx += 0.5) {  // the robot's path along y = 0
       const Eigen::Vector2d to = c - Eigen::Vector2d(sx, 0.0);
@@ -417,12 +417,12 @@ TEST(Models, ConcentricSlicesFindTheAxisOfAStackOfCanopySections) {
   ASSERT_EQ(before.size(), 1u);
   ASSERT_EQ(before[0].kind, ep::StructureModel::Kind::Trunk);
   ASSERT_FALSE(before[0].circle_fitted);
-  // Measured: 6.3 cm towards the robot, radius 0.40 m; sliced 0.3 cm, 0.528 m.
-  EXPECT_GT(c.y() - before[0].centre.y(), 0.05) << "the stacked blob's bias this test is about";
+  // Measured: 5.1 cm towards the robot, radius 0.40 m; sliced 0.35 cm, 0.504 m.
+  EXPECT_GT(c.y() - before[0].centre.y(), 0.04) << "the stacked blob's bias this test is about";
   const auto m = ep::fit_structures(pts, sensor, sliced, &heights);
   ASSERT_EQ(m.size(), 1u);
   EXPECT_LT((m[0].centre - c).norm(), 0.015);
-  EXPECT_NEAR(m[0].radius, 0.53, 0.03);  // the widest slice's
+  EXPECT_NEAR(m[0].radius, 0.52, 0.03);  // the widest slice's (0.518 m at 0.79 m)
   // Without heights (a 2D sensor) the knob does nothing.
   const auto flat = ep::fit_structures(pts, sensor, sliced);
   EXPECT_EQ(flat[0].centre, before[0].centre);

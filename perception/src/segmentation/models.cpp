@@ -189,13 +189,16 @@ void robust_kasa_uncached(const std::vector<Eigen::Vector2d>& pts, int iteration
 }
 
 // Memoised like the RANSAC fits (a blob behind the robot keeps its points
-// scan after scan): exact reuse, not an approximation. The plain fit it
-// starts from is a function of the points, so the points stay the key.
+// scan after scan): exact reuse, not an approximation. The circle it starts
+// from is part of the key: it depends on more than the points (the rim, the
+// height slices, the sensor through the canopy test).
 void robust_kasa_circle(const std::vector<Eigen::Vector2d>& pts, int iterations, double min_scale,
                         const Eigen::Vector2d& plain_centre, double plain_radius,
                         Eigen::Vector2d& centre, double& radius) {
   const double params[4] = {-1.0, static_cast<double>(iterations), min_scale, 0.0};
-  const std::string key = memo_key(params, pts);
+  std::string key = memo_key(params, pts);
+  const double start[3] = {plain_centre.x(), plain_centre.y(), plain_radius};
+  key.append(reinterpret_cast<const char*>(start), sizeof start);
   const RansacMemo::Result* r = memo().find(key);
   if (!r) {
     RansacMemo::Result fresh;
@@ -406,6 +409,11 @@ bool concentric_kasa(const std::vector<Eigen::Vector2d>& pts, const std::vector<
 bool concentric_canopy(const std::vector<Eigen::Vector2d>& pts, const std::vector<double>& heights,
                        double slice_height, double bin_deg, Eigen::Vector2d& centre,
                        double& radius) {
+  // A slice index must fit an int: no NaN height, no vanishing slice.
+  if (heights.size() != pts.size() || !(slice_height >= 1e-3)) return false;
+  for (double z : heights) {
+    if (!(std::abs(z) <= 1e3)) return false;
+  }
   std::vector<int> slice(pts.size()), all(pts.size());
   for (std::size_t i = 0; i < pts.size(); ++i) {
     slice[i] = static_cast<int>(std::floor(heights[i] / slice_height));

@@ -213,14 +213,17 @@ QuadraticSearch search_quadratics(const ConsensusPoints& c, double max_curvature
   const std::vector<Eigen::Vector2d>& r = c.r;
   const std::size_t n = r.size();
   // Only for the ties: the quadratics that may still come within `tie` of
-  // a winner. The winners' votes only grow, so a quadratic below (1 - tie)
-  // of a running best can never be a tie; dropping those keeps a short list
-  // (every triple's score was up to 9880 entries, 550 kB, at 40 points).
+  // a winner. A winner's votes only grow (but for the 1e-9 by which a
+  // cheaper one may take its place: hence the margin), so a quadratic below
+  // (1 - tie) of a running best can never be a tie; dropping those keeps a
+  // short list (every triple's score was up to 9880 entries, 550 kB, at 40
+  // points). The tie rule's own floor still decides.
   std::vector<ScoredQuadratic> scored;
   std::size_t prune_at = 64;
   auto may_tie = [&](const ScoredQuadratic& k) {
-    return k.q.votes >= (1.0 - tie) * out.any.votes ||
-           (k.admitted && k.q.votes >= (1.0 - tie) * out.with_prior.votes);
+    constexpr double margin = 1e-6;
+    return k.q.votes >= (1.0 - tie) * out.any.votes - margin ||
+           (k.admitted && k.q.votes >= (1.0 - tie) * out.with_prior.votes - margin);
   };
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
