@@ -403,12 +403,11 @@ bool concentric_kasa(const std::vector<Eigen::Vector2d>& pts, const std::vector<
   return true;
 }
 
-// concentric_kasa through each slice's rim: the outermost point (from the
-// centre) of each `bin_deg` sector of each slice, twice, as rim_circle does
-// for one slice. bin_deg <= 0: through all points.
+// concentric_kasa with the points sliced every `slice_height` m of height.
+// (Through each slice's rim instead, as rim_circle does for one slice, was
+// measured no better, and the 3D tracker has the rim off: session 17.)
 bool concentric_canopy(const std::vector<Eigen::Vector2d>& pts, const std::vector<double>& heights,
-                       double slice_height, double bin_deg, Eigen::Vector2d& centre,
-                       double& radius) {
+                       double slice_height, Eigen::Vector2d& centre, double& radius) {
   // A slice index must fit an int: no NaN height, no vanishing slice.
   if (heights.size() != pts.size() || !(slice_height >= 1e-3)) return false;
   for (double z : heights) {
@@ -419,32 +418,7 @@ bool concentric_canopy(const std::vector<Eigen::Vector2d>& pts, const std::vecto
     slice[i] = static_cast<int>(std::floor(heights[i] / slice_height));
     all[i] = static_cast<int>(i);
   }
-  Eigen::Vector2d c;
-  double r = 0.0;
-  if (!concentric_kasa(pts, slice, all, c, r)) return false;
-  if (bin_deg > 0.0) {
-    const int sectors = static_cast<int>(std::clamp(std::ceil(360.0 / bin_deg), 1.0, 3600.0));
-    std::map<std::pair<int, int>, std::pair<int, double>>
-        outermost;  // (slice, sector) -> point, reach
-    std::vector<int> rim;
-    for (int round = 0; round < 2; ++round) {
-      outermost.clear();
-      for (std::size_t i = 0; i < pts.size(); ++i) {
-        const Eigen::Vector2d v = pts[i] - c;
-        const double turn = (std::atan2(v.y(), v.x()) + M_PI) / (2.0 * M_PI);  // [0, 1]
-        const int k = std::clamp(static_cast<int>(turn * sectors), 0, sectors - 1);
-        const double d = v.norm();
-        auto [it, fresh] = outermost.try_emplace({slice[i], k}, static_cast<int>(i), d);
-        if (!fresh && d > it->second.second) it->second = {static_cast<int>(i), d};
-      }
-      rim.clear();
-      for (const auto& [key, best] : outermost) rim.push_back(best.first);
-      if (rim.size() < 5 || !concentric_kasa(pts, slice, rim, c, r)) return false;
-    }
-  }
-  centre = c;
-  radius = r;
-  return true;
+  return concentric_kasa(pts, slice, all, centre, radius);
 }
 
 // sp: spread(cluster), cluster not empty.
@@ -502,19 +476,17 @@ StructureModel fit_with_spread(const std::vector<Eigen::Vector2d>& cluster, cons
                cluster.size() >= 5 && kasa_circle(cluster, kc, m.radius) && canopy(kc, m.radius)) {
       // The near arc of a canopy grazed by the scan plane: its centre is the
       // trunk's (a canopy is centred on its trunk), best seen on its rim.
+      // Refitted: in 3D through height slices sharing the centre, else
+      // through the blob's rim.
       Eigen::Vector2d rim_c = kc;
       double rim_r = m.radius;
-      if (heights && config.canopy_slice_3d > 0.0) {
-        if (concentric_canopy(cluster, *heights, config.canopy_slice_3d,
-                              config.canopy_envelope_bin_deg, rim_c, rim_r) &&
-            canopy(rim_c, rim_r)) {
-          kc = rim_c;
-          m.radius = rim_r;
-        }
-      } else if (config.canopy_envelope_bin_deg > 0.0 &&
-                 m.radius >= config.canopy_envelope_min_radius &&
-                 rim_circle(cluster, config.canopy_envelope_bin_deg, rim_c, rim_r) &&
-                 canopy(rim_c, rim_r)) {
+      const bool refitted =
+          heights && config.canopy_slice_3d > 0.0
+              ? concentric_canopy(cluster, *heights, config.canopy_slice_3d, rim_c, rim_r)
+              : config.canopy_envelope_bin_deg > 0.0 &&
+                    m.radius >= config.canopy_envelope_min_radius &&
+                    rim_circle(cluster, config.canopy_envelope_bin_deg, rim_c, rim_r);
+      if (refitted && canopy(rim_c, rim_r)) {
         kc = rim_c;
         m.radius = rim_r;
       }
